@@ -12,10 +12,12 @@ add_library(hotpress_coupling
   mpi_session.cc
   process_run.cc
   cli.cc
+  sundials_adapter.cc
   cli_calibrate.cc
+  cli_plot.cc
 )
 target_include_directories(hotpress_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hotpress_coupling PUBLIC hotpress_dem hotpress_fem hotpress_parameters VTK::CommonCore)
+target_link_libraries(hotpress_coupling PUBLIC hotpress_dem hotpress_fem hotpress_viz hotpress_parameters VTK::CommonCore)
 target_compile_definitions(hotpress_coupling PRIVATE HOTPRESS_VERSION="${PROJECT_VERSION}")
 hotpress_use_deal_ii(hotpress_coupling)
 

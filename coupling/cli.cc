@@ -233,6 +233,8 @@ namespace hotpress::coupling
     return 0;
   }
 
+  int command_plot(const CliOptions &o); // cli_plot.cc
+
   const std::vector<Command> &commands()
   {
     static const std::vector<Command> table{
@@ -270,6 +272,13 @@ namespace hotpress::coupling
        "Generates the specimen of a scene with Specimen/source = generate (loose cloud, dynamic\n"
        "compaction, rest) and writes DIR/specimen.csv, DIR/summary.json and DIR/scene.prm.",
        command_generate},
+      {"plot", "(re)write the PNG plots of a run directory", "hotpress plot DIR [--quiet]",
+       "Writes DIR/plots/*.png (and the gnuplot scripts *.gp beside them) from DIR/history.csv\n"
+       "and DIR/summary.json: density with temperature, punch stress and the measured points;\n"
+       "densification rate; shrinkages; punch and wall stresses; punch and ram travel; bore\n"
+       "strain and tooling stresses. A DIR/study.csv gives DIR/plots/error_vs_wall_time.png.\n"
+       "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox); says so if it is absent.",
+       command_plot},
     };
     return table;
   }

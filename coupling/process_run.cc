@@ -6,12 +6,16 @@
 #include "coupling/progress.h"
 #include "coupling/run_output.h"
 #include "coupling/specimen_source.h"
+#include "coupling/sundials_adapter.h"
 #include "coupling/tooling.h"
 #include "dem/dem_system.h"
 #include "dem/measurements.h"
 #include "dem/pressure_servo.h"
+#include "viz/run_plots.h"
+#include "viz/run_visualization.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -62,6 +66,33 @@ namespace hotpress::coupling
       }
       void reset() { *this = LoadAccumulator{}; }
     };
+
+    /// Everything of a run that evolves besides the DEM system, the
+    /// schedule, the servo and the measured comparison: copyable, so that a
+    /// coupling interval can be tried and committed (iterated scheme) and a
+    /// run checkpointed.
+    struct RunState
+    {
+      double        t = 0.0, dt = 0.0, last_row_time = 0.0, densification_rate = 0.0;
+      double        next_history = 0.0;
+      std::uint64_t steps   = 0;
+      bool          at_rest = false;
+      dem::Measurements current;
+      // coupling
+      BoreStrainInterpolation bore;
+      LoadAccumulator         loads;
+      ToolingState            tooling_state;
+      PowderLoads             last_loads;
+      double   next_exchange = 0.0, balance_error = 0.0, last_residual = 0.0;
+      unsigned exchanges = 0, last_iterations = 1, max_iterations_used = 0;
+      unsigned unconverged_intervals = 0;
+      // results
+      double max_rate = 0.0, rho_at_max_rate = 0.0, t_max_rate = 0.0, T_max_rate = 0.0;
+      double max_energy_ratio = 0.0;
+      bool   stopped_early = false;
+      std::vector<Json>        stages;
+      std::vector<std::string> warnings;
+    };
   } // namespace
 
   class ProcessRun
@@ -99,6 +130,17 @@ namespace hotpress::coupling
       }
       progress_.finish();
       finish_summary();
+      if (scene_.output.plots)
+        {
+          auto                  t = timer_.scope("plots");
+          const viz::PlotReport p = viz::write_run_plots(options_.output_dir);
+          if (!options_.quiet)
+            std::printf("plots: %zu written to %s/plots\n", p.files.size(),
+                        options_.output_dir.c_str());
+          if (!options_.quiet)
+            for (const auto &x : p.skipped)
+              std::printf("plots: skipped %s\n", x.c_str());
+        }
       RunResult r;
       r.summary = summary_;
       if (measured_)
@@ -110,6 +152,9 @@ namespace hotpress::coupling
     // ------------------------------------------------------------------ setup
     void setup()
     {
+      if (scene_.output.vtk)
+        vis_ = std::make_unique<viz::RunVisualization>(options_.output_dir,
+                                                       scene_.output.vtk_contacts);
       if (scene_.needs_tooling())
         {
           tooling_ = std::make_unique<Tooling>(scene_.tooling);
@@ -135,9 +180,9 @@ namespace hotpress::coupling
       p.sintering.enabled  = scene_.can_sinter(); // no sintering state unless it can occur
       dem_ = std::make_unique<dem::DemSystem>(specimen, scene_.powder.material, p);
       dem_->set_temperature(schedule_.temperature(0.0));
-      // the generated cloud/pack settles with gravity; a process run has none (MODEL.md 6)
+      // the generated pack settled with gravity; a process run has none (MODEL.md 6)
       dem_->set_gravity(0.0);
-      R0_ = dem_->walls().radius;
+      R0_      = dem_->walls().radius;
       has_die_ = dem_->walls().present[dem::die_wall] && R0_ > 0.0;
       if (has_die_)
         dem_->walls().radius = die_radius(0.0);
@@ -153,17 +198,17 @@ namespace hotpress::coupling
       summary_["specimen"]["provenance"] = prov;
       if (!scene_.measured.file.empty())
         measured_ = std::make_unique<MeasuredComparison>(scene_.measured.file);
-      current_ = reference_;
+      s_.current = reference_;
       add_particle_columns();
       history_.open(options_.output_dir + "/history.csv");
-      dt_ = dem_->stable_time_step();
+      s_.dt = dem_->stable_time_step();
     }
 
     /// Die radius R0 (1 + bore strain) at time t (MODEL.md 7, 9).
     double die_radius(const double t) const
     {
       if (scene_.run.mode == RunMode::coupled)
-        return R0_ * (1.0 + bore_.at(t));
+        return R0_ * (1.0 + s_.bore.at(t));
       const double T = schedule_.temperature(t);
       switch (scene_.die.bore_expansion)
         {
@@ -179,85 +224,108 @@ namespace hotpress::coupling
     // ------------------------------------------------------------ the DEM loop
     void particle_loop()
     {
-      dem::DemSystem &s         = *dem_;
-      const auto     &sched     = scene_.process.schedule;
-      const unsigned  dt_every  = scene_.dem.dem.integration.time_step_interval;
-      const bool      has_top   = s.walls().present[dem::top_punch] && has_die_;
-      const bool      coupled   = scene_.run.mode == RunMode::coupled;
-      double          next_history = 0.0;
-      bool            at_rest      = false;
+      const bool coupled = scene_.run.mode == RunMode::coupled;
       if (coupled)
         exchange(0.0, /*initial=*/true);
       write_history_row(); // t = 0
-      next_history = scene_.output.history_interval;
+      vtk_output(true);
+      s_.next_history = scene_.output.history_interval;
+      while (!done())
+        {
+          if (!coupled)
+            advance_until(INFINITY);
+          else if (scene_.coupling.scheme == CouplingScheme::staggered)
+            {
+              if (s_.t >= s_.next_exchange - 1e-9 * scene_.coupling.interval)
+                exchange(s_.t, false);
+              advance_until(s_.next_exchange);
+            }
+          else
+            {
+              iterated_interval();
+              vtk_output(false); // at interval ends: trials write nothing
+            }
+        }
+      write_history_row(); // the final state
+      vtk_output(true);
+    }
 
-      while (schedule_.stage() != Stage::finished)
+    bool done() const { return schedule_.stage() == Stage::finished || s_.stopped_early; }
+
+    /// DEM steps until t_end (or the end of the schedule, or an early stop).
+    void advance_until(const double t_end)
+    {
+      dem::DemSystem &s        = *dem_;
+      const auto     &sched    = scene_.process.schedule;
+      const unsigned  dt_every = scene_.dem.dem.integration.time_step_interval;
+      const bool      has_top  = s.walls().present[dem::top_punch] && has_die_;
+      const bool      coupled  = scene_.run.mode == RunMode::coupled;
+      // (t_end may be +infinity: run to the end of the schedule)
+      const double t_stop = std::isfinite(t_end) ? t_end - 1e-12 * std::max(1.0, std::fabs(t_end)) : t_end;
+      while (s_.t < t_stop)
         {
           // 1. schedule
           if (schedule_.stage() == Stage::loading &&
-              t_ - schedule_.stage_start() >= sched.loading_time + sched.load_hold_time &&
-              steps_ % 100 == 0)
-            at_rest = dem::measure(s).energy_ratio < sched.rest_energy_ratio;
+              s_.t - schedule_.stage_start() >= sched.loading_time + sched.load_hold_time &&
+              s_.steps % 100 == 0)
+            s_.at_rest = dem::measure(s).energy_ratio < sched.rest_energy_ratio;
           const Stage before = schedule_.stage();
-          if (schedule_.update(t_, at_rest))
+          if (schedule_.update(s_.t, s_.at_rest))
             on_stage_change(before);
           if (schedule_.stage() == Stage::finished)
-            break;
+            return;
           // 2. temperature
-          const double T = schedule_.temperature(t_);
-          s.set_temperature(T);
-          // 3. coupling exchange
-          if (coupled && t_ >= next_exchange_ - 1e-9 * scene_.coupling.interval)
-            exchange(t_, false);
-          // 4. die radius and its rate over the step
+          s.set_temperature(schedule_.temperature(s_.t));
+          // 3-4. die radius and its rate over the step (coupled: interpolated)
           if (has_die_)
             {
-              const double R_now = die_radius(t_), R_next = die_radius(t_ + dt_);
+              const double R_now = die_radius(s_.t), R_next = die_radius(s_.t + s_.dt);
               s.walls().radius      = R_now;
-              s.walls().radius_rate = (R_next - R_now) / dt_;
+              s.walls().radius_rate = (R_next - R_now) / s_.dt;
             }
           // 5. pressure control of the upper punch
           double v_top = 0.0;
           if (has_top)
             {
-              const auto &r = s.reactions();
-              v_top = servo_.velocity(schedule_.pressure(t_), r.normal_force[dem::top_punch] / s.walls().face_area(),
-                                      r.stiffness[dem::top_punch], s.walls().face_area(), dt_);
+              const auto  &r = s.reactions();
+              const double A = s.walls().face_area();
+              v_top          = servo_.velocity(schedule_.pressure(s_.t), r.normal_force[dem::top_punch] / A,
+                                               r.stiffness[dem::top_punch], A, s_.dt);
               s.walls().v_top = v_top;
             }
           // 6. one DEM step
-          s.step(dt_);
-          s.walls().z_top += v_top * dt_;
+          s.step(s_.dt);
+          s.walls().z_top += v_top * s_.dt;
           // 7. loads for the next exchange
           if (coupled)
-            loads_.add(s, current_.height, dt_);
-          t_ += dt_;
-          ++steps_;
-          if (steps_ % dt_every == 0)
-            dt_ = s.stable_time_step();
+            s_.loads.add(s, s_.current.height, s_.dt);
+          s_.t += s_.dt;
+          ++s_.steps;
+          if (s_.steps % dt_every == 0)
+            s_.dt = s.stable_time_step();
           // 8. outputs and checks
-          if (steps_ % 200 == 0)
+          if (s_.steps % 200 == 0)
             quick_stability_check();
           if (measured_)
-            measured_->check(t_, schedule_, [&]() { return dem::measure(s).relative_density; });
-          if (t_ >= next_history)
+            measured_->check(s_.t, schedule_, [&]() { return dem::measure(s).relative_density; });
+          if (s_.t >= s_.next_history)
             {
               write_history_row();
-              while (next_history <= t_)
-                next_history += scene_.output.history_interval;
+              while (s_.next_history <= s_.t)
+                s_.next_history += scene_.output.history_interval;
             }
+          vtk_output(false);
           if ((options_.stop_after_measurements && measured_ && measured_->complete()) ||
-              (options_.stop_time > 0.0 && t_ >= options_.stop_time))
+              (options_.stop_time > 0.0 && s_.t >= options_.stop_time))
             {
-              stopped_early_ = true;
-              break;
+              s_.stopped_early = true;
+              return;
             }
-          if (steps_ % 64 == 0)
-            progress_.report(stage_name(schedule_.stage()), t_,
-                             t_ / std::max(schedule_.estimated_end(), 1e-30),
-                             "rho = " + format_number(current_.relative_density, 4));
+          if (s_.steps % 64 == 0)
+            progress_.report(stage_name(schedule_.stage()), s_.t,
+                             s_.t / std::max(schedule_.estimated_end(), 1e-30),
+                             "rho = " + format_number(s_.current.relative_density, 4));
         }
-      write_history_row(); // the final state
     }
 
     void on_stage_change(const Stage before)
@@ -265,15 +333,15 @@ namespace hotpress::coupling
       const dem::Measurements m = dem::measure(*dem_);
       Json st                   = Json::object();
       st["stage_ended"]         = stage_name(before);
-      st["time_s"]              = t_;
+      st["time_s"]              = s_.t;
       st["relative_density"]    = m.relative_density;
       st["temperature_C"]       = to_C(dem_->temperature());
       st["energy_ratio"]        = m.energy_ratio;
-      stages_.push_back(st);
+      s_.stages.push_back(st);
       if (before == Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
-        warnings_.push_back("heating started after Process/max load hold time [min] although the "
-                            "packing was not at rest (kinetic/elastic energy " +
-                            format_number(m.energy_ratio, 3) + ")");
+        s_.warnings.push_back("heating started after Process/max load hold time [min] although the "
+                              "packing was not at rest (kinetic/elastic energy " +
+                              format_number(m.energy_ratio, 3) + ")");
     }
 
     /// Cheap checks every few steps: non-finite state, particles escaping.
@@ -281,7 +349,7 @@ namespace hotpress::coupling
     {
       const double v = dem_->max_speed();
       if (!std::isfinite(v))
-        stop("non-finite particle velocities at t = " + num(t_) + " s (the explicit integration "
+        stop("non-finite particle velocities at t = " + num(s_.t) + " s (the explicit integration "
              "became unstable)",
              "Reduce 'Time integration/safety factor' or raise 'Time integration/mass scaling'.");
       if (has_die_)
@@ -293,7 +361,7 @@ namespace hotpress::coupling
               const double rho = std::hypot(P.x[p], P.y[p]);
               if (rho > w.radius + P.r[p] || P.z[p] < w.z_bottom - P.r[p] ||
                   (w.present[dem::top_punch] && P.z[p] > w.z_top + P.r[p]))
-                stop("particle " + std::to_string(P.id[p]) + " left the die at t = " + num(t_) +
+                stop("particle " + std::to_string(P.id[p]) + " left the die at t = " + num(s_.t) +
                        " s (contacts too soft or too fast for the time step)",
                      "Reduce 'Time integration/safety factor' or 'Pressure control/maximum punch speed [um/min]'.");
             }
@@ -301,105 +369,228 @@ namespace hotpress::coupling
     }
 
     // ------------------------------------------------------------ coupling
-    /// DEM -> FEM -> DEM at time t: averaged wall stresses of the last interval
-    /// and the temperature at the end of the next one give the bore strain
-    /// there (staggered: one solve per interval, loads lagging one interval).
-    void exchange(const double t, const bool initial)
+    /// The powder's loads on the tooling over the interval just ended,
+    /// scaled to the real compact (MODEL.md 9), at temperature T.
+    PowderLoads powder_loads(const double T, const bool initial) const
     {
-      const auto  &g = scene_.tooling.geometry;
-      PowderLoads  l;
-      const double t_next = t + scene_.coupling.interval;
-      l.temperature       = schedule_.temperature(t_next);
-      if (!initial && loads_.time > 0.0)
+      PowderLoads l;
+      l.temperature = T;
+      if (!initial && s_.loads.time > 0.0)
         {
-          l.radial_stress     = loads_.radial / loads_.time;
-          l.wall_shear_stress = loads_.shear / loads_.time;
-          l.axial_stress      = loads_.axial / loads_.time;
+          l.radial_stress     = s_.loads.radial / s_.loads.time;
+          l.wall_shear_stress = s_.loads.shear / s_.loads.time;
+          l.axial_stress      = s_.loads.axial / s_.loads.time;
         }
-      const double H_ratio = current_.height > 0.0 ? current_.height / reference_.height : 1.0;
-      l.compact_height     = g.compact_height * H_ratio; // H_real = H_real0 H/H0
+      const double H_ratio = s_.current.height > 0.0 ? s_.current.height / reference_.height : 1.0;
+      l.compact_height     = scene_.tooling.geometry.compact_height * H_ratio; // H_real = H_real0 H/H0
+      return l;
+    }
+
+    ToolingState solve_tooling(const PowderLoads &l)
+    {
       const ToolingState ts = tooling_->solve(l);
-      bore_.t0 = t, bore_.e0 = initial ? ts.bore_radial_strain : bore_.at(t);
-      bore_.t1 = t_next, bore_.e1 = ts.bore_radial_strain;
-      tooling_state_ = ts;
-      last_loads_    = l;
-      ++exchanges_;
-      next_exchange_ = t_next;
       // balance of the interface: applied traction integral vs DEM stress x area
       if (ts.band_area > 0.0)
         {
           const double expected = l.radial_stress * ts.band_area;
           const double err      = std::fabs(ts.interface_radial_force - expected);
-          balance_error_ = std::max(balance_error_, expected != 0.0 ? err / std::fabs(expected) : err);
+          s_.balance_error =
+            std::max(s_.balance_error, expected != 0.0 ? err / std::fabs(expected) : err);
         }
-      loads_.reset();
+      return ts;
+    }
+
+    /// Staggered exchange at time t: the wall stresses averaged over the
+    /// interval just ended and the temperature at the end of the next give
+    /// the bore strain there; the DEM die radius is interpolated between.
+    void exchange(const double t, const bool initial)
+    {
+      const double       t_next = t + scene_.coupling.interval;
+      const PowderLoads  l      = powder_loads(schedule_.temperature(t_next), initial);
+      const ToolingState ts     = solve_tooling(l);
+      s_.bore.t0 = t, s_.bore.e0 = initial ? ts.bore_radial_strain : s_.bore.at(t);
+      s_.bore.t1 = t_next, s_.bore.e1 = ts.bore_radial_strain;
+      s_.tooling_state   = ts;
+      s_.last_loads      = l;
+      s_.last_iterations = 1;
+      s_.last_residual   = 0.0;
+      ++s_.exchanges;
+      s_.next_exchange = t_next;
+      s_.loads.reset();
+    }
+
+    /// Iterated interval: the bore strain at the end of the interval is
+    /// converged with the loads of the same interval (KINSOL fixed point
+    /// with Anderson acceleration). Each iteration restores the committed
+    /// state and runs the interval as a trial; the trial of the converged
+    /// iterate is committed (its history rows are written then).
+    void iterated_interval()
+    {
+      const double t0 = s_.t, t1 = t0 + scene_.coupling.interval;
+      const double e0 = s_.bore.at(t0);
+      // predictor: the staggered value (loads of the interval just ended)
+      const PowderLoads  lp = powder_loads(schedule_.temperature(t1), false);
+      const ToolingState tp = solve_tooling(lp);
+      const Snapshot     committed = snapshot();
+      Snapshot           last_trial;
+      ToolingState       last_ts;
+      PowderLoads        last_l;
+      double             last_x = NAN;
+      auto G = [&](const std::vector<double> &x, std::vector<double> &g) {
+        restore(committed);
+        in_trial_ = true;
+        s_.loads.reset();
+        s_.bore.t0 = t0, s_.bore.e0 = e0, s_.bore.t1 = t1, s_.bore.e1 = x[0];
+        history_.begin_buffer();
+        advance_until(t1);
+        const PowderLoads  l  = powder_loads(schedule_.temperature(t1), false);
+        const ToolingState ts = solve_tooling(l);
+        g.assign(1, ts.bore_radial_strain);
+        last_trial = snapshot();
+        last_ts = ts, last_l = l, last_x = x[0];
+      };
+      std::vector<double>    x{tp.bore_radial_strain};
+      const FixedPointResult fp = solve_fixed_point(x, G, scene_.coupling.tolerance,
+                                                    scene_.coupling.max_iterations,
+                                                    scene_.coupling.anderson_depth);
+      in_trial_ = false;
+      // commit the trial whose iterate was evaluated last
+      restore(last_trial);
+      history_.commit();
+      s_.tooling_state   = last_ts;
+      s_.last_loads      = last_l;
+      s_.last_iterations = fp.iterations;
+      s_.last_residual   = fp.residual;
+      s_.max_iterations_used = std::max(s_.max_iterations_used, fp.iterations);
+      if (!fp.converged)
+        ++s_.unconverged_intervals;
+      s_.bore.e1 = last_x;
+      ++s_.exchanges;
+      s_.next_exchange = t1;
+      s_.loads.reset();
+    }
+
+    /// What a trial needs to restore: the run state and every stateful piece.
+    struct Snapshot
+    {
+      RunState                 run;
+      dem::DemSystem::State    dem;
+      ProcessSchedule::State   schedule;
+      double                   servo_filter = 0.0;
+      std::optional<MeasuredComparison> measured;
+    };
+    Snapshot snapshot() const
+    {
+      Snapshot sn;
+      sn.run          = s_;
+      sn.dem          = dem_->save_state();
+      sn.schedule     = schedule_.state();
+      sn.servo_filter = servo_.filtered_stress();
+      if (measured_)
+        sn.measured = *measured_;
+      return sn;
+    }
+    void restore(const Snapshot &sn)
+    {
+      s_ = sn.run;
+      dem_->restore_state(sn.dem);
+      schedule_.set_state(sn.schedule);
+      servo_.set_filtered_stress(sn.servo_filter);
+      if (measured_ && sn.measured)
+        *measured_ = *sn.measured;
+    }
+
+    // ------------------------------------------------------------ ParaView output
+    /// A snapshot now if one is due (or @p force): the tooling mesh (if any)
+    /// and the particles, at the same time, into RUN_DIR/vtk (viz/run_visualization.h).
+    void vtk_output(const bool force)
+    {
+      if (!vis_ || in_trial_ || (!force && s_.t < next_vtk_))
+        return;
+      if (force && last_vtk_time_ >= s_.t)
+        return; // this state was written already
+      std::string tooling_file;
+      const auto &g = scene_.tooling.geometry;
+      double      H = g.compact_height;
+      if (tooling_)
+        {
+          tooling_file = tooling_->write_vtu(vis_->next_tooling_base(), s_.t);
+          H            = s_.last_loads.compact_height > 0.0 ? s_.last_loads.compact_height : H;
+        }
+      const bool die_frame = tooling_ != nullptr;
+      vis_->snapshot(s_.t, dem_.get(), tooling_file, g.compact_bottom(),
+                     die_frame ? g.bore_radius : 0.0, H);
+      last_vtk_time_ = s_.t;
+      while (next_vtk_ <= s_.t)
+        next_vtk_ += scene_.output.vtk_interval;
     }
 
     // ------------------------------------------------------------ tooling only
     void tooling_loop()
     {
-      const auto  &sched = scene_.process.schedule;
-      const double h     = scene_.output.history_interval;
-      const double H0    = scene_.tooling.geometry.compact_height;
+      const double h  = scene_.output.history_interval;
+      const double H0 = scene_.tooling.geometry.compact_height;
       for (;;)
         {
-          schedule_.update(t_, true);
+          schedule_.update(s_.t, true);
           if (schedule_.stage() == Stage::finished)
             break;
           PowderLoads l;
-          l.temperature       = schedule_.temperature(t_);
-          l.axial_stress      = schedule_.pressure(t_);
+          l.temperature       = schedule_.temperature(s_.t);
+          l.axial_stress      = schedule_.pressure(s_.t);
           l.radial_stress     = scene_.die.tooling_radial_stress_ratio * l.axial_stress;
           l.wall_shear_stress = scene_.dem.dem.die_wall.friction * l.radial_stress;
           l.compact_height    = H0;
-          tooling_state_      = tooling_->solve(l);
-          last_loads_         = l;
-          ++exchanges_;
+          s_.tooling_state    = solve_tooling(l);
+          s_.last_loads       = l;
+          ++s_.exchanges;
           history_.write_row();
-          t_ += h;
-          progress_.report(stage_name(schedule_.stage()), t_, t_ / schedule_.estimated_end());
+          vtk_output(false);
+          s_.t += h;
+          progress_.report(stage_name(schedule_.stage()), s_.t, s_.t / schedule_.estimated_end());
         }
-      (void)sched;
     }
 
     // ------------------------------------------------------------ history
     void add_common_columns()
     {
-      history_.add_column("time_s", [this] { return num(t_); });
-      history_.add_column("time_min", [this] { return num(t_ / 60.0); });
+      history_.add_column("time_s", [this] { return num(s_.t); });
+      history_.add_column("time_min", [this] { return num(s_.t / 60.0); });
       history_.add_column("stage", [this] { return std::string(stage_name(schedule_.stage())); });
-      history_.add_column("temperature_C", [this] { return num(to_C(schedule_.temperature(t_))); });
-      history_.add_column("target_stress_MPa", [this] { return num(units::to_MPa(schedule_.pressure(t_))); });
+      history_.add_column("temperature_C", [this] { return num(to_C(schedule_.temperature(s_.t))); });
+      history_.add_column("target_stress_MPa", [this] { return num(units::to_MPa(schedule_.pressure(s_.t))); });
     }
 
     void add_tooling_state_columns()
     {
-      history_.add_column("bore_radial_strain", [this] { return num(tooling_state_.bore_radial_strain); });
-      history_.add_column("bore_radial_displacement_m", [this] { return num(tooling_state_.bore_radial_displacement); });
-      history_.add_column("ram_travel_m", [this] { return num(tooling_state_.ram_travel); });
-      history_.add_column("max_von_mises_MPa", [this] { return num(units::to_MPa(tooling_state_.max_von_mises)); });
-      history_.add_column("max_hoop_stress_MPa", [this] { return num(units::to_MPa(tooling_state_.max_hoop_stress)); });
+      const ToolingState &ts = s_.tooling_state;
+      history_.add_column("bore_radial_strain", [&ts] { return num(ts.bore_radial_strain); });
+      history_.add_column("bore_radial_displacement_m", [&ts] { return num(ts.bore_radial_displacement); });
+      history_.add_column("ram_travel_m", [&ts] { return num(ts.ram_travel); });
+      history_.add_column("max_von_mises_MPa", [&ts] { return num(units::to_MPa(ts.max_von_mises)); });
+      history_.add_column("max_hoop_stress_MPa", [&ts] { return num(units::to_MPa(ts.max_hoop_stress)); });
     }
 
     void add_tooling_columns()
     {
       add_common_columns();
-      history_.add_column("die_radial_stress_MPa", [this] { return num(units::to_MPa(last_loads_.radial_stress)); });
-      history_.add_column("wall_shear_stress_MPa", [this] { return num(units::to_MPa(last_loads_.wall_shear_stress)); });
+      const PowderLoads &l = s_.last_loads;
+      history_.add_column("die_radial_stress_MPa", [&l] { return num(units::to_MPa(l.radial_stress)); });
+      history_.add_column("wall_shear_stress_MPa", [&l] { return num(units::to_MPa(l.wall_shear_stress)); });
       add_tooling_state_columns();
     }
 
     void add_particle_columns()
     {
       add_common_columns();
-      const dem::Measurements &m = current_;
+      const dem::Measurements &m = s_.current;
       auto MPa                   = [](double v) { return num(units::to_MPa(v)); };
       history_.add_column("punch_stress_MPa", [&m, MPa] { return MPa(m.top_stress); });
       history_.add_column("bottom_punch_stress_MPa", [&m, MPa] { return MPa(m.bottom_stress); });
       history_.add_column("die_radial_stress_MPa", [&m, MPa] { return MPa(m.radial_stress); });
       history_.add_column("wall_shear_stress_MPa", [&m, MPa] { return MPa(m.wall_shear_stress); });
       history_.add_column("relative_density", [&m] { return num(m.relative_density); });
-      history_.add_column("densification_rate_per_s", [this] { return num(densification_rate_); });
+      history_.add_column("densification_rate_per_s", [this] { return num(s_.densification_rate); });
       history_.add_column("phi_x", [this, &m] { return num(m.radius_x / reference_.radius_x); });
       history_.add_column("phi_y", [this, &m] { return num(m.radius_y / reference_.radius_y); });
       history_.add_column("phi_z", [this, &m] { return num(m.height / reference_.height); });
@@ -418,8 +609,8 @@ namespace hotpress::coupling
       history_.add_column("neck_ratio_p90", [&m] { return num(m.neck_ratio_p90); });
       history_.add_column("fraction_capped", [&m] { return num(m.fraction_capped); });
       history_.add_column("kinetic_elastic_ratio", [&m] { return num(m.energy_ratio); });
-      history_.add_column("time_step_s", [this] { return num(dt_); });
-      history_.add_column("steps", [this] { return std::to_string(steps_); });
+      history_.add_column("time_step_s", [this] { return num(s_.dt); });
+      history_.add_column("steps", [this] { return std::to_string(s_.steps); });
       history_.add_column("wall_time_s", [this] { return num(progress_.elapsed()); });
       if (dem_->particles().size() == 2)
         {
@@ -437,41 +628,42 @@ namespace hotpress::coupling
       if (scene_.run.mode == RunMode::coupled)
         {
           add_tooling_state_columns();
-          history_.add_column("exchanges", [this] { return std::to_string(exchanges_); });
-          history_.add_column("interface_iterations", [this] { return std::to_string(last_iterations_); });
-          history_.add_column("interface_residual", [this] { return num(last_residual_); });
+          history_.add_column("exchanges", [this] { return std::to_string(s_.exchanges); });
+          history_.add_column("interface_iterations", [this] { return std::to_string(s_.last_iterations); });
+          history_.add_column("interface_residual", [this] { return num(s_.last_residual); });
         }
     }
 
     void write_history_row()
     {
-      const double rho_prev = current_.relative_density, t_prev = last_row_time_;
-      current_              = dem::measure(*dem_);
-      if (!current_.finite)
-        stop("the state became non-finite at t = " + num(t_) + " s",
+      const double rho_prev = s_.current.relative_density, t_prev = s_.last_row_time;
+      s_.current            = dem::measure(*dem_);
+      if (!s_.current.finite)
+        stop("the state became non-finite at t = " + num(s_.t) + " s",
              "Reduce 'Time integration/safety factor'.");
       // The neck cap a_max = rbar sin(Psi/2) allows overlaps of ~0.45 rbar, a
       // packing of spheres at ~1.1 "relative density" (overlapping volume
       // counted twice): beyond 1.25 the state is not what the model describes.
-      if (current_.relative_density > 1.25 || current_.relative_density <= 0.0)
-        stop("relative density " + num(current_.relative_density) + " at t = " + num(t_) +
+      if (s_.current.relative_density > 1.25 || s_.current.relative_density <= 0.0)
+        stop("relative density " + num(s_.current.relative_density) + " at t = " + num(s_.t) +
                " s is outside [0, 1.25]: overlaps have grown beyond what the sintering model describes",
              "Check the Powder entries (GB activation enthalpy, bond strength) and the Process pressure.");
-      densification_rate_ = t_ > t_prev ? (current_.relative_density - rho_prev) / (t_ - t_prev) : 0.0;
-      if (history_.rows() == 0)
-        densification_rate_ = 0.0;
-      last_row_time_ = t_;
+      s_.densification_rate =
+        history_.rows() > 0 && s_.t > t_prev ? (s_.current.relative_density - rho_prev) / (s_.t - t_prev) : 0.0;
+      s_.last_row_time = s_.t;
       track_results();
       history_.write_row();
     }
 
     void track_results()
     {
-      const auto &m = current_;
-      if (schedule_.stage() != Stage::loading && std::fabs(densification_rate_) > std::fabs(max_rate_))
-        max_rate_ = densification_rate_, rho_at_max_rate_ = m.relative_density, t_max_rate_ = t_,
-        T_max_rate_ = schedule_.temperature(t_);
-      max_energy_ratio_ = std::max(max_energy_ratio_, schedule_.stage() == Stage::loading ? 0.0 : m.energy_ratio);
+      const auto &m = s_.current;
+      if (schedule_.stage() != Stage::loading &&
+          std::fabs(s_.densification_rate) > std::fabs(s_.max_rate))
+        s_.max_rate = s_.densification_rate, s_.rho_at_max_rate = m.relative_density,
+        s_.t_max_rate = s_.t, s_.T_max_rate = schedule_.temperature(s_.t);
+      s_.max_energy_ratio =
+        std::max(s_.max_energy_ratio, schedule_.stage() == Stage::loading ? 0.0 : m.energy_ratio);
     }
 
     // ------------------------------------------------------------ summary
@@ -480,28 +672,28 @@ namespace hotpress::coupling
       Json r = Json::object();
       if (dem_)
         {
-          const auto &m = current_;
+          const auto &m = s_.current;
           r["final_relative_density"]        = m.relative_density;
           r["initial_relative_density"]      = reference_.relative_density;
-          r["max_densification_rate_per_s"]  = max_rate_;
-          r["relative_density_at_max_rate"]  = rho_at_max_rate_;
-          r["time_of_max_rate_s"]            = t_max_rate_;
-          r["temperature_at_max_rate_C"]     = to_C(T_max_rate_);
+          r["max_densification_rate_per_s"]  = s_.max_rate;
+          r["relative_density_at_max_rate"]  = s_.rho_at_max_rate;
+          r["time_of_max_rate_s"]            = s_.t_max_rate;
+          r["temperature_at_max_rate_C"]     = to_C(s_.T_max_rate);
           r["final_phi_V"]                   = m.volume / reference_.volume;
           r["final_phi_z"]                   = m.height / reference_.height;
           r["final_mean_neck_ratio"]         = m.mean_neck_ratio;
           r["final_fraction_bonded"]         = m.fraction_bonded;
-          r["max_kinetic_elastic_ratio_after_loading"] = max_energy_ratio_;
-          r["steps"]                         = steps_;
-          r["simulated_time_s"]              = t_;
+          r["max_kinetic_elastic_ratio_after_loading"] = s_.max_energy_ratio;
+          r["steps"]                         = s_.steps;
+          r["simulated_time_s"]              = s_.t;
           r["heating_start_s"]               = schedule_.heating_start();
-          r["stopped_early"]                 = stopped_early_;
+          r["stopped_early"]                 = s_.stopped_early;
           r["neighbour_rebuilds"]            = dem_->counters().rebuilds;
           r["bonds_formed"]                  = dem_->counters().bonds_formed;
           r["bonds_broken"]                  = dem_->counters().bonds_broken;
           r["threads"]                       = dem_->threads();
           Json st = Json::array();
-          for (const auto &x : stages_)
+          for (const auto &x : s_.stages)
             st.push_back(x);
           r["stages"] = st;
           if (measured_)
@@ -509,14 +701,19 @@ namespace hotpress::coupling
         }
       if (tooling_)
         {
-          r["exchanges"]                   = exchanges_;
-          r["final_bore_radial_strain"]    = tooling_state_.bore_radial_strain;
-          r["final_ram_travel_m"]          = tooling_state_.ram_travel;
-          r["interface_balance_rel_error"] = balance_error_;
+          r["exchanges"]                   = s_.exchanges;
+          r["final_bore_radial_strain"]    = s_.tooling_state.bore_radial_strain;
+          r["final_ram_travel_m"]          = s_.tooling_state.ram_travel;
+          r["interface_balance_rel_error"] = s_.balance_error;
+          if (scene_.run.mode == RunMode::coupled && scene_.coupling.scheme == CouplingScheme::iterated)
+            {
+              r["max_interface_iterations"]   = s_.max_iterations_used;
+              r["unconverged_intervals"]      = s_.unconverged_intervals;
+            }
         }
       summary_["results"] = r;
       Json w              = Json::array();
-      for (const auto &x : warnings_)
+      for (const auto &x : s_.warnings)
         w.push_back(x);
       summary_["warnings"]    = w;
       summary_["wall_time_s"] = timer_.json();
@@ -526,42 +723,33 @@ namespace hotpress::coupling
             return s;
         return 0.0;
       }();
-      if (dem_ && steps_ > 0)
+      if (dem_ && s_.steps > 0)
         summary_["performance"]["ns_per_particle_step"] =
-          1e9 * loop / (double(steps_) * double(dem_->particles().size()));
+          1e9 * loop / (double(s_.steps) * double(dem_->particles().size()));
       write_text_file(options_.output_dir + "/summary.json", summary_.dump(2) + "\n");
       history_.flush();
     }
 
-    const Scene     &scene_;
-    RunOptions       options_;
-    ProcessSchedule  schedule_;
+    const Scene       &scene_;
+    RunOptions         options_;
+    ProcessSchedule    schedule_;
     dem::PressureServo servo_;
-    Progress         progress_;
-    PhaseTimer       timer_;
-    HistoryWriter    history_;
-    Json             summary_;
-    std::unique_ptr<dem::DemSystem> dem_;
-    std::unique_ptr<Tooling>        tooling_;
+    Progress           progress_;
+    PhaseTimer         timer_;
+    HistoryWriter      history_;
+    Json               summary_;
+    std::unique_ptr<dem::DemSystem>     dem_;
+    std::unique_ptr<Tooling>            tooling_;
     std::unique_ptr<MeasuredComparison> measured_;
-    dem::Measurements reference_, current_;
-    double R0_ = 0.0, z_top0_ = 0.0;
-    bool   has_die_ = false;
-    double t_ = 0.0, dt_ = 0.0, last_row_time_ = 0.0, densification_rate_ = 0.0;
-    std::uint64_t steps_ = 0;
-    // coupling
-    BoreStrainInterpolation bore_;
-    LoadAccumulator         loads_;
-    ToolingState            tooling_state_;
-    PowderLoads             last_loads_;
-    double                  next_exchange_ = 0.0, balance_error_ = 0.0, last_residual_ = 0.0;
-    unsigned                exchanges_ = 0, last_iterations_ = 1;
-    // results
-    double max_rate_ = 0.0, rho_at_max_rate_ = 0.0, t_max_rate_ = 0.0, T_max_rate_ = 0.0;
-    double max_energy_ratio_ = 0.0;
-    bool   stopped_early_    = false;
-    std::vector<Json>        stages_;
-    std::vector<std::string> warnings_;
+    std::unique_ptr<viz::RunVisualization> vis_; ///< null unless Output/vtk output = true
+    double                                 next_vtk_ = 0.0, last_vtk_time_ = -INFINITY;
+    bool                                   in_trial_ = false; ///< iterated scheme: no output
+    // fixed after set-up
+    dem::Measurements reference_;
+    double            R0_ = 0.0, z_top0_ = 0.0;
+    bool              has_die_ = false;
+    // evolving
+    RunState s_;
   };
 
   RunResult run_scene(const Scene &scene, const RunOptions &options)

@@ -67,8 +67,22 @@ namespace hotpress::coupling
     row.reserve(getters_.size());
     for (const auto &g : getters_)
       row.push_back(g());
-    out_.write_row(row);
-    ++rows_;
+    if (buffering_)
+      buffer_.push_back(std::move(row));
+    else
+      {
+        out_.write_row(row);
+        ++rows_;
+      }
+  }
+
+  void HistoryWriter::commit()
+  {
+    for (const auto &row : buffer_)
+      out_.write_row(row);
+    rows_ += buffer_.size();
+    buffer_.clear();
+    buffering_ = false;
   }
 
   PhaseTimer::Scope::Scope(PhaseTimer &t, std::string name)

@@ -31,17 +31,27 @@ namespace hotpress::coupling
     void add_column(const std::string &name_with_unit, Getter getter);
     /// Opens the file and writes the header (or appends on resume).
     void open(const std::string &filename, bool append = false);
+    /// Writes a row, or keeps it while buffering (a trial interval).
     void write_row();
+    /// Rows of a trial are kept until commit() writes or discard() drops them.
+    void begin_buffer() { buffering_ = true; buffer_.clear(); }
+    void commit();
+    void discard() { buffer_.clear(); buffering_ = false; }
     void flush() { out_.flush(); }
     bool is_open() const { return out_.is_open(); }
     const std::vector<std::string> &columns() const { return names_; }
-    std::size_t rows() const { return rows_; }
+    /// Rows written or kept in the buffer.
+    std::size_t rows() const { return rows_ + buffer_.size(); }
+    /// Rows written to the file.
+    std::size_t rows_written() const { return rows_; }
 
   private:
     std::vector<std::string> names_;
     std::vector<Getter>      getters_;
     CsvWriter                out_;
     std::size_t              rows_ = 0;
+    bool                     buffering_ = false;
+    std::vector<std::vector<std::string>> buffer_;
   };
 
   /// Wall-clock time per named phase (summary.json "wall_time_s").

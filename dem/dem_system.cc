@@ -591,6 +591,62 @@ namespace hotpress::dem
     max_disp2_ = max_d2;
   }
 
+  DemSystem::State DemSystem::save_state() const
+  {
+    State s;
+    s.particles       = particles_;
+    s.pairs           = pairs_;
+    s.wall            = wall_;
+    s.incidence_start = incidence_start_;
+    s.incidence       = incidence_;
+    s.wall_slot       = wall_slot_;
+    s.reactions       = reactions_;
+    s.counters        = counters_;
+    s.walls           = walls_;
+    s.walls_ref       = walls_ref_;
+    s.x_ref = x_ref_, s.y_ref = y_ref_, s.z_ref = z_ref_;
+    s.scale_ref     = scale_ref_;
+    s.max_disp2     = max_disp2_;
+    s.must_rebuild  = must_rebuild_;
+    s.temperature   = temperature_;
+    s.time          = time_;
+    s.gravity       = gravity_;
+    s.modulus_scale = modulus_scale_;
+    s.background_damping_time = parameters_.integration.background_damping_time;
+    return s;
+  }
+
+  void DemSystem::restore_state(const State &s)
+  {
+    if (s.particles.size() != particles_.size())
+      throw std::invalid_argument("DemSystem::restore_state: the state has " +
+                                  std::to_string(s.particles.size()) + " particles, the system " +
+                                  std::to_string(particles_.size()));
+    particles_        = s.particles;
+    pairs_            = s.pairs;
+    wall_             = s.wall;
+    incidence_start_  = s.incidence_start;
+    incidence_        = s.incidence;
+    wall_slot_        = s.wall_slot;
+    reactions_        = s.reactions;
+    counters_         = s.counters;
+    walls_            = s.walls;
+    walls_ref_        = s.walls_ref;
+    x_ref_ = s.x_ref, y_ref_ = s.y_ref, z_ref_ = s.z_ref;
+    scale_ref_        = s.scale_ref;
+    max_disp2_        = s.max_disp2;
+    must_rebuild_     = s.must_rebuild;
+    time_             = s.time;
+    gravity_          = s.gravity;
+    modulus_scale_    = s.modulus_scale;
+    parameters_.integration.background_damping_time = s.background_damping_time;
+    // the temperature-dependent constants follow from the temperature; the
+    // radii are recomputed from r0 by the same formula, so they are bitwise
+    // those that were saved
+    temperature_ = -1.0;
+    set_temperature(s.temperature);
+  }
+
   double DemSystem::max_speed() const
   {
     const ParticleStore &P  = particles_;

@@ -139,6 +139,30 @@ namespace hotpress::dem
     /// Forces a neighbour-list rebuild at the next step.
     void invalidate_neighbours() { must_rebuild_ = true; }
 
+    /// Everything that evolves: particles, contact lists with their history,
+    /// walls, neighbour-list reference state, counters, time, temperature.
+    /// A copy taken before a trial step and restored to reject it (iterated
+    /// coupling), or written to a checkpoint. The laws and parameters are not
+    /// state: they come from the scene.
+    struct State
+    {
+      ParticleStore                     particles;
+      PairContacts                      pairs;
+      std::array<WallContacts, n_walls> wall;
+      std::vector<std::uint32_t>        incidence_start, incidence;
+      std::vector<std::int32_t>         wall_slot;
+      WallReactions                     reactions;
+      DemCounters                       counters;
+      DieWalls                          walls, walls_ref;
+      std::vector<double>               x_ref, y_ref, z_ref;
+      double scale_ref = 1.0, max_disp2 = 0.0;
+      bool   must_rebuild = true;
+      double temperature = 0.0, time = 0.0, gravity = 0.0, modulus_scale = 1.0;
+      double background_damping_time = 0.0;
+    };
+    State save_state() const;
+    void  restore_state(const State &s);
+
   private:
     void rebuild_neighbours();
     bool needs_rebuild() const;

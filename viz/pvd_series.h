@@ -1,0 +1,54 @@
+#pragma once
+// A ParaView time series: a .pvd collection (VTKFile type="Collection"),
+// one DataSet entry per block and time,
+//
+//   <DataSet timestep="t [s]" group="" part="k" name="particles" file="particles_0003.vtp"/>
+//
+// ParaView's PVD reader opens every part of one time step as one block of a
+// multiblock data set named by "name", and steps through the times. The
+// file is built as a vtkXMLDataElement tree and printed by vtkXMLUtilities
+// (attribute values escaped by VTK), and it is rewritten after every time
+// step, aside and then renamed over the old index: whenever a run stops, the
+// index is a complete document that lists only files already written.
+
+#include <string>
+#include <vector>
+
+namespace hotpress::viz
+{
+  class PvdSeries
+  {
+  public:
+    struct Part
+    {
+      std::string name; ///< block name ("tooling", "particles", ...)
+      std::string file; ///< the data file (absolute, or relative to the working directory)
+    };
+    struct Step
+    {
+      double            time_s;
+      std::vector<Part> parts; ///< files relative to the .pvd's directory
+    };
+
+    /// The series @p pvd_file (nothing is written until write()).
+    explicit PvdSeries(std::string pvd_file);
+
+    /// The data sets of time @p time_s. Times must increase; a time equal to
+    /// the last one replaces that step (e.g. a final snapshot at the instant
+    /// of the last periodic one). Throws std::invalid_argument otherwise.
+    void add_step(double time_s, const std::vector<Part> &parts);
+
+    /// Writes the index (throws std::runtime_error if it cannot).
+    void write() const;
+
+    const std::string       &file() const { return file_; }
+    const std::vector<Step> &steps() const { return steps_; }
+    /// The part index of a block name (stable: order of first appearance).
+    int part_index(const std::string &name) const;
+
+  private:
+    std::string              file_;
+    std::vector<Step>        steps_;
+    std::vector<std::string> part_names_;
+  };
+} // namespace hotpress::viz
