@@ -13,6 +13,24 @@ namespace hotpress
     return j;
   }
 
+  const Json &Json::at(const std::string &key) const
+  {
+    if (const auto *o = std::get_if<Object>(&value_))
+      for (const auto &[k, v] : *o)
+        if (k == key)
+          return v;
+    throw std::logic_error("Json: no member '" + key + "'");
+  }
+
+  double Json::number() const
+  {
+    if (const auto *d = std::get_if<double>(&value_))
+      return *d;
+    if (const auto *b = std::get_if<bool>(&value_))
+      return *b ? 1.0 : 0.0;
+    throw std::logic_error("Json: number() on a value that is not a number");
+  }
+
   Json &Json::operator[](const std::string &key)
   {
     if (std::holds_alternative<std::nullptr_t>(value_))

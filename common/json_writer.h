@@ -40,6 +40,11 @@ namespace hotpress
     /// Object member access, inserting a null member if absent.
     Json &operator[](const std::string &key);
     void  push_back(Json v);
+    /// Read access (for callers of run_scene and tests): the member @p key of
+    /// an object, and the value of a number (or bool, as 0/1). Both throw
+    /// std::logic_error naming the key / the kind when absent or of another kind.
+    const Json &at(const std::string &key) const;
+    double      number() const;
 
     std::string dump(int indent = 2) const;
 

@@ -15,6 +15,7 @@ add_library(hotpress_coupling
   sundials_adapter.cc
   cli_calibrate.cc
   cli_plot.cc
+  cli_bench.cc
 )
 target_include_directories(hotpress_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hotpress_coupling PUBLIC hotpress_dem hotpress_fem hotpress_viz hotpress_parameters VTK::CommonCore)

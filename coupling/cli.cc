@@ -34,7 +34,7 @@ namespace hotpress::coupling
     {
       return opt == "--set" || opt == "--output" || opt == "-o" || opt == "--vary" ||
              opt == "--resume" || opt == "--particles" || opt == "--threads" || opt == "--steps" ||
-             opt == "--range" || opt == "--repeat" || opt == "--reference" ||
+             opt == "--range" || opt == "--repeats" || opt == "--reference" || opt == "--specimens" ||
              opt == "--format" || opt == "--tolerance";
     }
 
@@ -233,7 +233,6 @@ namespace hotpress::coupling
     return 0;
   }
 
-  int command_plot(const CliOptions &o); // cli_plot.cc
 
   const std::vector<Command> &commands()
   {
@@ -279,6 +278,16 @@ namespace hotpress::coupling
        "strain and tooling stresses. A DIR/study.csv gives DIR/plots/error_vs_wall_time.png.\n"
        "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox); says so if it is absent.",
        command_plot},
+      {"bench", "time the DEM loop on packed specimens (ns per particle-step)",
+       "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] [--set ...]",
+       "Loads each specimen (default: the scene's, then inputs/specimens/large.csv if present)\n"
+       "to the scene's pressure with the servo (Process/loading time, load hold time), then\n"
+       "times the force and integration loop under load for each thread count from the same\n"
+       "packed state and prints one line per case:\n"
+       "  bench: specimen=S particles=N threads=T steps=K repeats=R ns_per_particle_step=X\n"
+       "(the minimum over R repeats). SCENE defaults to inputs/cold_compaction.prm (NiAl,\n"
+       "30 MPa, 20 degC): the workload of ../shared/peers (LAMMPS, LIGGGHTS).",
+       command_bench},
     };
     return table;
   }

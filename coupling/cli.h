@@ -44,4 +44,6 @@ namespace hotpress::coupling
   int command_material(const CliOptions &o);
   int command_generate(const CliOptions &o);
   int command_calibrate(const CliOptions &o);
+  int command_plot(const CliOptions &o);
+  int command_bench(const CliOptions &o);
 } // namespace hotpress::coupling

@@ -101,7 +101,11 @@ namespace hotpress::coupling
     ProcessRun(const Scene &scene, const RunOptions &options)
       : scene_(scene), options_(options), schedule_(scene.process.schedule),
         servo_(scene.dem.servo), progress_(scene.output.progress_interval, options.quiet)
-    {}
+    {
+      // the earlier of Run/stop time and the caller's stop time (0: none)
+      const double a = options.stop_time, b = scene.run.stop_time;
+      stop_time_     = a > 0.0 && b > 0.0 ? std::min(a, b) : std::max(a, b);
+    }
 
     RunResult run()
     {
@@ -316,7 +320,7 @@ namespace hotpress::coupling
             }
           vtk_output(false);
           if ((options_.stop_after_measurements && measured_ && measured_->complete()) ||
-              (options_.stop_time > 0.0 && s_.t >= options_.stop_time))
+              (stop_time_ > 0.0 && s_.t >= stop_time_))
             {
               s_.stopped_early = true;
               return;
@@ -535,6 +539,11 @@ namespace hotpress::coupling
           schedule_.update(s_.t, true);
           if (schedule_.stage() == Stage::finished)
             break;
+          if (stop_time_ > 0.0 && s_.t > stop_time_)
+            {
+              s_.stopped_early = true;
+              break;
+            }
           PowderLoads l;
           l.temperature       = schedule_.temperature(s_.t);
           l.axial_stress      = schedule_.pressure(s_.t);
@@ -564,7 +573,14 @@ namespace hotpress::coupling
     void add_tooling_state_columns()
     {
       const ToolingState &ts = s_.tooling_state;
-      history_.add_column("bore_radial_strain", [&ts] { return num(ts.bore_radial_strain); });
+      // the tooling state of a row is that of the last exchange, solved at the
+      // temperature of the end of its interval (staggered) or now (tooling only)
+      history_.add_column("tooling_temperature_C", [this] { return num(to_C(s_.last_loads.temperature)); });
+      // coupled: the interface strain the DEM uses at the row's time (interpolated
+      // between exchanges, MODEL.md 9); tooling only: the tooling's own
+      history_.add_column("bore_radial_strain", [this, &ts] {
+        return num(scene_.run.mode == RunMode::coupled ? s_.bore.at(s_.t) : ts.bore_radial_strain);
+      });
       history_.add_column("bore_radial_displacement_m", [&ts] { return num(ts.bore_radial_displacement); });
       history_.add_column("ram_travel_m", [&ts] { return num(ts.ram_travel); });
       history_.add_column("max_von_mises_MPa", [&ts] { return num(units::to_MPa(ts.max_von_mises)); });
@@ -599,6 +615,7 @@ namespace hotpress::coupling
       history_.add_column("radius_x_m", [&m] { return num(m.radius_x); });
       history_.add_column("radius_y_m", [&m] { return num(m.radius_y); });
       history_.add_column("punch_travel_m", [this] { return num(has_die_ ? z_top0_ - dem_->walls().z_top : 0.0); });
+      history_.add_column("particle_radius_scale", [this] { return num(dem_->radius_scale()); });
       history_.add_column("die_radius_m", [this] { return num(has_die_ ? dem_->walls().radius : 0.0); });
       history_.add_column("coordination", [&m] { return num(m.coordination); });
       history_.add_column("contacts", [&m] { return std::to_string(m.contacts); });
@@ -745,6 +762,7 @@ namespace hotpress::coupling
     double                                 next_vtk_ = 0.0, last_vtk_time_ = -INFINITY;
     bool                                   in_trial_ = false; ///< iterated scheme: no output
     // fixed after set-up
+    double            stop_time_ = 0.0; ///< [s]; 0: none (Run/stop time, RunOptions::stop_time)
     dem::Measurements reference_;
     double            R0_ = 0.0, z_top0_ = 0.0;
     bool              has_die_ = false;

@@ -56,6 +56,7 @@ namespace hotpress::coupling
     RunMode       mode    = RunMode::dem;
     int           threads = 0;
     std::uint64_t seed    = 1;
+    double        stop_time = 0.0; ///< [s]; 0: the whole process
     static void   declare(dealii::ParameterHandler &prm);
     void          parse(const dealii::ParameterHandler &prm);
   };

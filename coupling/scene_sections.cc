@@ -95,6 +95,8 @@ namespace hotpress::coupling
     prm.declare_entry("threads", "0", Integer(0, 256),
                       "Threads of the DEM force loop; 0: all cores. Results are bitwise the same for any number.");
     prm.declare_entry("seed", "1", Integer(0), "Seed of every random choice (specimen generation).");
+    prm.declare_entry("stop time [min]", "0", P::non_negative(1e6, "min"),
+                      "Stop the run at this simulated time (0: run the whole process). For short trials and tests.");
     prm.leave_subsection();
   }
 
@@ -105,6 +107,7 @@ namespace hotpress::coupling
     mode    = run_modes().parse(s.text("mode"));
     threads = int(s.integer("threads"));
     seed    = std::uint64_t(s.integer("seed"));
+    stop_time = units::minutes(s.number("stop time [min]"));
   }
 
   // ---------------------------------------------------------------- Specimen
@@ -304,8 +307,10 @@ namespace hotpress::coupling
     P::declare_choice(prm, "scheme", "staggered", coupling_schemes(), "How DEM and FEM exchange (MODEL.md 9):");
     prm.declare_entry("interval [s]", "30", P::positive(1e6, "s"),
                       "Simulated time between exchanges; the DEM die radius is interpolated in between.");
-    prm.declare_entry("tolerance", "1e-6", P::positive(1, ""),
-                      "Iterated scheme: converged when the bore strain changes less than this between iterations.");
+    prm.declare_entry("tolerance", "1e-8", P::positive(1, ""),
+                      "Iterated scheme: converged when |G(e) - e| <= tolerance, e the bore radial strain [-] at the\n"
+                      "end of the interval and G(e) the strain the tooling returns for the loads that e produced\n"
+                      "(under 30 MPa the bore strain of the graphite die is ~1e-4, so 1e-8 is ~1e-4 relative).");
     prm.declare_entry("max iterations", "20", Integer(1, 1000), "Iterated scheme: iterations per interval at most.");
     prm.declare_entry("Anderson depth", "3", Integer(0, 50), "Iterated scheme: Anderson acceleration subspace (0: plain fixed point).");
     prm.leave_subsection();

@@ -6,3 +6,11 @@ hotpress_add_gtest(test_sundials_adapter
   DEAL_II ON
   LABELS unit)
 
+
+# Coupled-consistency tests (MODEL.md 9): short runs of process I through
+# run_scene, ~2 min in all on one core.
+hotpress_add_gtest(test_coupled_consistency
+  SOURCES test_coupled_consistency.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS integration)

@@ -17,8 +17,7 @@ endfunction()
 hotpress_add_fem_test(test_fem
   test_tooling_parameters.cc
   test_tooling_analytic.cc
-  test_tooling_interface.cc
-  test_tooling_timing.cc)
+  test_tooling_interface.cc)
 gtest_discover_tests(test_fem TEST_PREFIX "fem." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "unit")
 

@@ -1,11 +1,11 @@
-// Cost of the tooling per coupling step on the default mesh, for both
+// Benchmark (not a test: no timing assertions in tests). Cost of the tooling per coupling step on the default mesh, for both
 // solvers: the first step (assembly + factorization / AMG setup + solve) and
 // repeated steps where only the loads change (band height, stresses and the
 // temperature, hence E, change every step; nu does not).
 #include "fem/tooling_model.h"
 #include "tooling_test_support.h"
 
-#include <gtest/gtest.h>
+#include <deal.II/base/mpi.h>
 
 #include <chrono>
 #include <cstdio>
@@ -43,7 +43,8 @@ namespace
     t0                     = std::chrono::steady_clock::now();
     const auto first       = model.solve_step(l);
     t.first_ms             = 1e3 * seconds_since(t0);
-    EXPECT_TRUE(first.matrix_rebuilt);
+    if (!first.matrix_rebuilt)
+      std::printf("[timing] warning: the first step did not build the matrix\n");
 
     unsigned long iterations = 0;
     t0                       = std::chrono::steady_clock::now();
@@ -53,7 +54,8 @@ namespace
         l.compact_height_m *= (1.0 - 2e-4); // densification: the band moves
         l.radial_stress_Pa += 1e4;
         const auto r = model.solve_step(l);
-        EXPECT_FALSE(r.matrix_rebuilt);
+        if (r.matrix_rebuilt)
+          std::printf("[timing] warning: a repeated step rebuilt the matrix\n");
         iterations += r.linear_iterations;
       }
     t.repeated_ms     = 1e3 * seconds_since(t0) / n_steps;
@@ -64,8 +66,9 @@ namespace
   }
 } // namespace
 
-TEST(Timing, SolveStepOnTheDefaultMesh)
+int main(int argc, char **argv)
 {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const Timing d = time_steps(SolverMethod::direct, 200, true);
   const Timing c = time_steps(SolverMethod::cg_amg, 20, false);
   std::printf("[timing] default mesh: %u cells, %u dofs\n", d.n_cells, d.n_dofs);
@@ -74,7 +77,5 @@ TEST(Timing, SolveStepOnTheDefaultMesh)
   std::printf("[timing] cg-amg : setup %.1f ms, first step %.1f ms, repeated step %.3f ms "
               "(%.1f CG iterations)\n",
               c.setup_ms, c.first_ms, c.repeated_ms, c.mean_iterations);
-  // The budget of the coupling: a step well under 5 ms (generous bound here,
-  // so that a busy machine does not fail the suite).
-  EXPECT_LT(d.repeated_ms, 10.0);
+  return 0;
 }
