@@ -52,7 +52,7 @@ namespace hotpress::coupling
                       "Psi; derived: 2 arccos(gamma_gb / (2 gamma_s)).");
     prm.declare_entry("GB diffusion prefactor [m^2/s]", "derived", P::DerivedOrNumber(P::positive(1, "m^2/s")),
                       "D_0gb; derived: f nu_D lambda^2 exp(dS/R).");
-    prm.declare_entry("GB activation enthalpy [kJ/mol]", "200", P::positive(2000, "kJ/mol"),
+    prm.declare_entry("GB activation enthalpy [kJ/mol]", "171.4", P::positive(2000, "kJ/mol"),
                       "dH_gb, the one fitted parameter (calibrated on process I with 'hotpress calibrate').");
     prm.declare_entry("GB width [nm]", "0.5", P::positive(100, "nm"), "Grain-boundary width delta_gb.");
     prm.declare_entry("atomic volume [m^3]", "derived", P::DerivedOrNumber(P::positive(1e-26, "m^3")),

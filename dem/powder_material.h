@@ -29,7 +29,7 @@ namespace hotpress::dem
     double surface_energy          = 1.57;      ///< gamma_s [J/m^2]
     double dihedral_angle          = 145.0 * M_PI / 180.0; ///< Psi [rad]
     double gb_diffusion_prefactor  = 2.55e-5;   ///< D_0gb [m^2/s]
-    double gb_activation_enthalpy  = 200.0e3;   ///< dH_gb [J/mol] (fitted on process I)
+    double gb_activation_enthalpy  = 171.4e3;   ///< dH_gb [J/mol] (fitted on process I: hotpress calibrate, rms 0.031)
     double gb_width                = 0.5e-9;    ///< delta_gb [m]
     double atomic_volume           = 1.20e-29;  ///< Omega [m^3]
     double activation_temperature  = 955.5;     ///< T_act [K] (T_m/2)

@@ -14,3 +14,11 @@ hotpress_add_gtest(test_coupled_consistency
   LIBS hotpress_coupling
   DEAL_II ON
   LABELS integration)
+
+# The process with sintering, DEM-only: density flat while heating below
+# T_act, rising while sintering, kept on cooling (~1 min on one core).
+hotpress_add_gtest(test_process_sintering
+  SOURCES test_process_sintering.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS integration)

@@ -1,0 +1,111 @@
+// The hot-pressing process through run_scene, DEM-only (rigid die), on the
+// small specimen with one thread (MODEL.md 1, 4, 8):
+//  * heating below the activation temperature leaves the relative density
+//    unchanged when the die expands like the powder (the volume grows with the
+//    particles, and so does the theoretical density);
+//  * a short process (fast heating to 1400 degC, short hold, fast cooling):
+//    the density rises in the sintering stages, is kept on cooling below the
+//    activation temperature, and the bonds stay cohesive.
+#include "common/csv.h"
+#include "common/units.h"
+#include "coupling/process_run.h"
+#include "coupling/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace hotpress;
+using namespace hotpress::coupling;
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct History
+  {
+    CsvTable            table;
+    std::vector<double> t, T, rho;
+    std::vector<std::string> stage;
+  };
+
+  History run(const std::string &name, std::vector<std::string> overrides)
+  {
+    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
+    const Scene scene =
+      load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/process_I.prm", overrides);
+    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "process" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions opt;
+    opt.output_dir = dir.string();
+    opt.quiet      = true;
+    run_scene(scene, opt);
+    History h;
+    h.table = read_csv((dir / "history.csv").string());
+    h.t     = h.table.numeric_column("time_s");
+    h.T     = h.table.numeric_column("temperature_C");
+    h.rho   = h.table.numeric_column("relative_density");
+    for (const auto &row : h.table.rows)
+      h.stage.push_back(row[h.table.column("stage")]);
+    return h;
+  }
+} // namespace
+
+TEST(Process, RelativeDensityUnchangedWhileHeatingBelowActivation)
+{
+  // die CTE = NiAl CTE (11.5e-6 /K): heating up to 10 K below T_act = 683 degC
+  const History h = run("heating_below_activation",
+                        {"Die/bore expansion=constant", "Die/bore CTE [1/K]=11.5e-6",
+                         "Run/stop time [min]=48"});
+  double rho0 = NAN, T0 = NAN, max_dev = 0.0, T_max = 0.0;
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    {
+      if (h.stage[k] != "heating" || h.T[k] > 673.0) // T_act = 683 degC
+        continue;
+      if (std::isnan(rho0))
+        rho0 = h.rho[k], T0 = h.T[k];
+      max_dev = std::max(max_dev, std::fabs(h.rho[k] - rho0));
+      T_max   = std::max(T_max, h.T[k]);
+    }
+  ASSERT_FALSE(std::isnan(rho0)) << "no heating rows";
+  std::printf("[process] heating %.0f -> %.0f degC below T_act: relative density %.4f, max "
+              "change %.2e\n",
+              T0, T_max, rho0, max_dev);
+  EXPECT_GT(T_max, 600.0);
+  EXPECT_LT(max_dev, 2e-3);
+}
+
+TEST(Process, ShortProcessDensifiesAndKeepsItsDensityOnCooling)
+{
+  const History h = run("short_process", {"Process/heating rate [degC/min]=200",
+                                          "Process/holding time [min]=4",
+                                          "Process/cooling rate [degC/min]=200",
+                                          "Process/final temperature [degC]=400"});
+  const double T_act = 683.0; // MODEL.md 1 (derived: T_m / 2)
+  double rho_heat_start = NAN, rho_end_hold = NAN, rho_below_act = NAN, rho_end_cool = NAN;
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    {
+      if (h.stage[k] == "heating" && std::isnan(rho_heat_start))
+        rho_heat_start = h.rho[k];
+      if (h.stage[k] == "holding")
+        rho_end_hold = h.rho[k];
+      if (h.stage[k] == "cooling" && h.T[k] < T_act - 20.0 && std::isnan(rho_below_act))
+        rho_below_act = h.rho[k];
+      if (h.stage[k] == "cooling")
+        rho_end_cool = h.rho[k];
+    }
+  ASSERT_FALSE(std::isnan(rho_heat_start) || std::isnan(rho_end_hold) ||
+               std::isnan(rho_below_act) || std::isnan(rho_end_cool));
+  std::printf("[process] short process: rho %.4f at heating start, %.4f at end of holding, "
+              "%.4f below T_act on cooling, %.4f at end of cooling\n",
+              rho_heat_start, rho_end_hold, rho_below_act, rho_end_cool);
+  EXPECT_GT(rho_end_hold, rho_heat_start + 0.05) << "sintering densifies";
+  EXPECT_NEAR(rho_end_cool, rho_below_act, 3e-3) << "no change on cooling below T_act";
+  // bonds formed during sintering are still there at the end of cooling
+  const auto bonded = h.table.numeric_column("fraction_bonded");
+  EXPECT_GT(bonded.back(), 0.5);
+}
