@@ -1,5 +1,7 @@
 #include "dem/dem_system.h"
 
+#include <tuple>
+
 #include "dem/hertz_normal.h"
 #include "dem/normal_damping.h"
 
@@ -591,28 +593,32 @@ namespace hotpress::dem
     max_disp2_ = max_d2;
   }
 
+  // The evolving members and the State fields, in the same order: one list
+  // each, so that saving and restoring cannot drift apart.
+  auto DemSystem::state_members()
+  {
+    return std::tie(particles_, pairs_, wall_, incidence_start_, incidence_, wall_slot_,
+                    reactions_, counters_, walls_, walls_ref_, x_ref_, y_ref_, z_ref_, scale_ref_,
+                    max_disp2_, must_rebuild_, time_, gravity_, modulus_scale_,
+                    parameters_.integration.background_damping_time);
+  }
+  namespace
+  {
+    template <class S>
+    auto state_fields(S &s)
+    {
+      return std::tie(s.particles, s.pairs, s.wall, s.incidence_start, s.incidence, s.wall_slot,
+                      s.reactions, s.counters, s.walls, s.walls_ref, s.x_ref, s.y_ref, s.z_ref,
+                      s.scale_ref, s.max_disp2, s.must_rebuild, s.time, s.gravity,
+                      s.modulus_scale, s.background_damping_time);
+    }
+  } // namespace
+
   DemSystem::State DemSystem::save_state() const
   {
     State s;
-    s.particles       = particles_;
-    s.pairs           = pairs_;
-    s.wall            = wall_;
-    s.incidence_start = incidence_start_;
-    s.incidence       = incidence_;
-    s.wall_slot       = wall_slot_;
-    s.reactions       = reactions_;
-    s.counters        = counters_;
-    s.walls           = walls_;
-    s.walls_ref       = walls_ref_;
-    s.x_ref = x_ref_, s.y_ref = y_ref_, s.z_ref = z_ref_;
-    s.scale_ref     = scale_ref_;
-    s.max_disp2     = max_disp2_;
-    s.must_rebuild  = must_rebuild_;
+    state_fields(s) = const_cast<DemSystem *>(this)->state_members(); // copies only
     s.temperature   = temperature_;
-    s.time          = time_;
-    s.gravity       = gravity_;
-    s.modulus_scale = modulus_scale_;
-    s.background_damping_time = parameters_.integration.background_damping_time;
     return s;
   }
 
@@ -622,24 +628,7 @@ namespace hotpress::dem
       throw std::invalid_argument("DemSystem::restore_state: the state has " +
                                   std::to_string(s.particles.size()) + " particles, the system " +
                                   std::to_string(particles_.size()));
-    particles_        = s.particles;
-    pairs_            = s.pairs;
-    wall_             = s.wall;
-    incidence_start_  = s.incidence_start;
-    incidence_        = s.incidence;
-    wall_slot_        = s.wall_slot;
-    reactions_        = s.reactions;
-    counters_         = s.counters;
-    walls_            = s.walls;
-    walls_ref_        = s.walls_ref;
-    x_ref_ = s.x_ref, y_ref_ = s.y_ref, z_ref_ = s.z_ref;
-    scale_ref_        = s.scale_ref;
-    max_disp2_        = s.max_disp2;
-    must_rebuild_     = s.must_rebuild;
-    time_             = s.time;
-    gravity_          = s.gravity;
-    modulus_scale_    = s.modulus_scale;
-    parameters_.integration.background_damping_time = s.background_damping_time;
+    state_members() = state_fields(s);
     // the temperature-dependent constants follow from the temperature; the
     // radii are recomputed from r0 by the same formula, so they are bitwise
     // those that were saved

@@ -164,6 +164,7 @@ namespace hotpress::dem
     void  restore_state(const State &s);
 
   private:
+    auto state_members(); ///< std::tie of the members a State holds (dem_system.cc)
     void rebuild_neighbours();
     bool needs_rebuild() const;
     template <bool Sintering, bool Scatter>

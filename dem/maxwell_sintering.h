@@ -13,7 +13,7 @@
 // damping of the elastic rate (MODEL.md 4: "plus damping of the elastic rate").
 // Conventions: see hertz_normal.h.
 //
-// Choices where MODEL.md leaves a detail open (documented in docs/model.md):
+// Choices where MODEL.md leaves a detail open (collected in docs/model.md):
 //  * The spring is Hertz in the elastic overlap, extended as an odd function
 //    into tension, F_e(delta_e) = sign(delta_e) (4/3) E* sqrt(R*) |delta_e|^{3/2},
 //    so that a bonded contact can carry tension (MODEL.md 4, cooling) with a

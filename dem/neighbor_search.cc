@@ -105,7 +105,9 @@ namespace hotpress::dem
     const ParticleStore &Pp   = particles_;
     const std::size_t    n    = Pp.size();
     const double         skin = parameters_.integration.skin;
-    const bool           sintering_state = !pairs_.maxwell.empty();
+    // the sintering state exists once diffusion has been active (also when the
+    // run starts hot: set_temperature() then met an empty pair list)
+    const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
 
     // --- particle pairs, history carried over by merging the sorted lists ---
     const std::vector<std::uint64_t> keys = find_pairs(Pp, skin);

@@ -3,7 +3,7 @@
 // or the die frame of the tooling output (millimetres, the axisymmetric (r, z)
 // mesh written by deal.II in the VTK x-y plane, press axis = VTK y).
 //
-// The display choice (viz/README.md, "Particles and die together"): the DEM
+// The display choice (docs/viz.md, "Particles and die together"): the DEM
 // specimen stands for the real compact but is ~1e2 times smaller and of a
 // different aspect ratio (e.g. 58 um x 98 um for a 20 mm x 5 mm compact). In
 // the die frame the particles are drawn a second time, scaled by ONE factor S

@@ -22,3 +22,11 @@ hotpress_add_gtest(test_process_sintering
   LIBS hotpress_coupling
   DEAL_II ON
   LABELS integration)
+
+# DEM two-particle sintering (inputs/two_particle_sintering.prm) against the
+# quasi-static Maxwell equations integrated independently with ARKode.
+hotpress_add_gtest(test_two_particle_reference
+  SOURCES test_two_particle_reference.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS integration)
