@@ -30,3 +30,10 @@ hotpress_add_gtest(test_two_particle_reference
   LIBS hotpress_coupling
   DEAL_II ON
   LABELS integration)
+
+# Cold compaction scene: servo reaches and holds its target, density rises.
+hotpress_add_gtest(test_cold_compaction
+  SOURCES test_cold_compaction.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS integration)

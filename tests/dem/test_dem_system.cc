@@ -307,3 +307,43 @@ TEST(DemSystem, ResultsDoNotDependOnTheThreadCount)
   for (std::size_t k = 0; k < z1.size(); ++k)
     ASSERT_EQ(z1[k], z2[k]) << "particle " << k; // bitwise
 }
+
+TEST(DemSystem, RestoredStateContinuesBitwiseLikeTheOriginal)
+{
+  // the basis of the iterated coupling's trial and commit: save, run, restore,
+  // run again -> the same trajectory, bit for bit (also with sintering on)
+  Random            rng(7);
+  std::vector<Ball> balls;
+  for (int k = 0; k < 200; ++k)
+    balls.push_back({18e-6 * (rng.uniform() - 0.5), 18e-6 * (rng.uniform() - 0.5), 25e-6 * rng.uniform(),
+                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  DemParameters p;
+  p.integration.threads = 1;
+  DemSystem s(make_specimen(balls, 16e-6, 0.0, 18e-6), PowderMaterial{}, p);
+  auto advance = [&s](int n, double T) {
+    for (int k = 0; k < n; ++k)
+      {
+        s.set_temperature(T);
+        s.walls().v_top = -2e-8;
+        s.walls().z_top -= 2e-8 * 0.05;
+        s.step(0.05);
+      }
+  };
+  advance(100, 300.0);
+  const PowderMaterial m;
+  const double         hot = m.activation_temperature + 300.0;
+  advance(50, hot); // sintering state exists now
+  const DemSystem::State saved = s.save_state();
+  advance(100, hot);
+  const std::vector<double> z1 = s.particles().z, x1 = s.particles().x;
+  const auto                bonds1 = s.counters().bonds_formed;
+  s.restore_state(saved);
+  advance(100, hot);
+  EXPECT_EQ(s.counters().bonds_formed, bonds1);
+  EXPECT_GT(bonds1, 0u);
+  for (std::size_t k = 0; k < z1.size(); ++k)
+    {
+      ASSERT_EQ(s.particles().z[k], z1[k]) << "particle " << k; // bitwise
+      ASSERT_EQ(s.particles().x[k], x1[k]) << "particle " << k;
+    }
+}
