@@ -288,6 +288,17 @@ namespace hotpress::coupling
        "(the minimum over R repeats). SCENE defaults to inputs/cold_compaction.prm (NiAl,\n"
        "30 MPa, 20 degC): the workload of ../shared/peers (LAMMPS, LIGGGHTS).",
        command_bench},
+      {"study", "run a scene at several levels of entries: error against the finest, cost",
+       "hotpress study SCENE --vary \"Sub/entry=v1,v2,...\" [--vary ...] [--output DIR] [--set ...] [--force] [--quiet]",
+       "Runs SCENE once per level; level k sets the k-th value of every --vary (several --vary\n"
+       "are zipped). The LAST level is the reference: list the values from coarse to fine.\n"
+       "Writes DIR/level_K/ (each a full run), DIR/study.csv and DIR/study.md (values,\n"
+       "wall_time_s, steps, final density, error_history = max |rho - rho_ref| over the density\n"
+       "history, error_final, error_measured = at the measured instants, rms_vs_measurement)\n"
+       "and DIR/plots/error_vs_wall_time.png. A level that stops (unstable, out of range) is\n"
+       "reported as stopped with its diagnostic; every level is validated before any runs.\n"
+       "Default DIR: results/study_SCENE.",
+       command_study},
     };
     return table;
   }

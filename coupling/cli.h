@@ -46,4 +46,5 @@ namespace hotpress::coupling
   int command_calibrate(const CliOptions &o);
   int command_plot(const CliOptions &o);
   int command_bench(const CliOptions &o);
+  int command_study(const CliOptions &o);
 } // namespace hotpress::coupling

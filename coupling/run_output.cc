@@ -34,7 +34,8 @@ namespace hotpress::coupling
           {
             const bool earlier_run = fs::exists(fs::path(dir) / "scene.prm") ||
                                      fs::exists(fs::path(dir) / "summary.json") ||
-                                     fs::exists(fs::path(dir) / "history.csv");
+                                     fs::exists(fs::path(dir) / "history.csv") ||
+                                     fs::exists(fs::path(dir) / "study.csv");
             if (!force)
               throw std::runtime_error("output directory '" + dir +
                                        "' exists and is not empty; choose another with --output, "

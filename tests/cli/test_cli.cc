@@ -156,7 +156,7 @@ TEST(Cli, HelpForEveryCommand)
 {
   const Result top = run_hotpress({"--help"});
   EXPECT_EQ(top.code, 0);
-  for (const char *c : {"run", "check", "params", "material", "generate", "calibrate"})
+  for (const char *c : {"run", "check", "params", "material", "generate", "calibrate", "plot", "bench", "study"})
     {
       EXPECT_TRUE(contains(top.output, c)) << c;
       const Result r = run_hotpress({c, "--help"});
@@ -216,4 +216,34 @@ TEST(Cli, ShortRunWritesTheOutputContractAndRefusesToOverwrite)
   EXPECT_EQ(forced.code, 0) << forced.output;
   fs::remove_all(out);
   fs::remove(scene);
+}
+
+TEST(Cli, StudyTabulatesErrorAgainstTheFinestLevelAndCost)
+{
+  const std::string scene = HOTPRESS_SOURCE_DIR "/inputs/two_particle_sintering.prm";
+  const std::string out   = temp_path("study_out");
+  fs::remove_all(out);
+  // mismatched zipped values: rejected before anything runs or is written
+  const Result bad = run_hotpress({"study", scene, "--output", out, "--quiet", "--vary",
+                                   "Time integration/mass scaling=1e18,1e17", "--vary",
+                                   "Time integration/safety factor=0.5,0.4,0.3"});
+  EXPECT_NE(bad.code, 0);
+  EXPECT_TRUE(contains(bad.output, "same number")) << bad.output;
+  EXPECT_FALSE(fs::exists(out));
+  const Result r = run_hotpress({"study", scene, "--output", out, "--quiet", "--set",
+                                 "Process/isothermal duration [min]=10", "--vary",
+                                 "Time integration/mass scaling=1e18,1e17"});
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = hotpress::read_csv(out + "/study.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const char *c : {"Time integration/mass scaling", "wall_time_s", "steps", "error_history",
+                        "error_final", "status"})
+    EXPECT_TRUE(t.has_column(c)) << c;
+  EXPECT_EQ(t.rows[1][t.column("status")], "reference");
+  EXPECT_EQ(t.numeric_column("error_history")[1], 0.0);
+  EXPECT_GT(t.numeric_column("steps")[1], t.numeric_column("steps")[0]) << "smaller beta, more steps";
+  EXPECT_TRUE(fs::exists(out + "/study.md"));
+  EXPECT_TRUE(fs::exists(out + "/level_1/history.csv"));
+  EXPECT_TRUE(fs::exists(out + "/plots/error_vs_wall_time.png"));
+  fs::remove_all(out);
 }
