@@ -217,9 +217,11 @@ namespace hotpress::coupling
             e_final = L.final_rho - ref.final_rho;
             if (!L.measured_model.empty() && L.measured_model.size() == ref.measured_model.size())
               {
-                e_meas = 0.0;
+                // instants a run did not reach (stop time) have no model value
                 for (std::size_t i = 0; i < L.measured_model.size(); ++i)
-                  e_meas = std::max(e_meas, std::fabs(L.measured_model[i] - ref.measured_model[i]));
+                  if (std::isfinite(L.measured_model[i]) && std::isfinite(ref.measured_model[i]))
+                    e_meas = std::max(std::isnan(e_meas) ? 0.0 : e_meas,
+                                      std::fabs(L.measured_model[i] - ref.measured_model[i]));
               }
           }
         std::vector<std::string> cells = {std::to_string(k + 1)};
