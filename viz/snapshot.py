@@ -39,7 +39,8 @@ def block_names(reader):
     return [data.GetMetaData(k).Get(data.NAME()) for k in range(data.GetNumberOfBlocks())]
 
 
-def colour_by(display, view, array, association, title, preset, value_range=None):
+def colour_by(display, view, array, association, title, preset, value_range=None,
+              corner='Lower Right Corner'):
     display.SetScalarBarVisibility(view, True)
     display.ColorArrayName = [association, array]
     lut = GetColorTransferFunction(array)
@@ -51,6 +52,10 @@ def colour_by(display, view, array, association, title, preset, value_range=None
     bar = GetScalarBar(lut, view)
     bar.Title = title
     bar.ComponentTitle = ''
+    bar.TitleColor = [0.0, 0.0, 0.0]
+    bar.LabelColor = [0.0, 0.0, 0.0]
+    bar.WindowLocation = corner
+    bar.ScalarBarLength = 0.3
     return lut
 
 
@@ -106,7 +111,8 @@ def main(argv):
                           Function='hoop_stress/1e6')
         d = Show(hoop, overview)
         d.Representation = 'Surface'
-        colour_by(d, overview, 'hoop_stress_MPa', 'POINTS', 'hoop stress [MPa]', 'Cool to Warm')
+        colour_by(d, overview, 'hoop_stress_MPa', 'POINTS', 'hoop stress [MPa]', 'Cool to Warm',
+                  corner='Lower Left Corner')
 
     if 'particles' in names:
         particles = ExtractBlock(Input=reader, Selectors=['/Root/particles'])
@@ -114,7 +120,7 @@ def main(argv):
         for v, bar in ((overview, False), (closeup, True)):
             d = Show(spheres, v)
             colour_by(d, v, 'neck_ratio', 'POINTS', 'neck ratio a/rbar', 'Viridis (matplotlib)',
-                      (0.0, 0.5))
+                      (0.0, 1.0))
             d.SetScalarBarVisibility(v, bar or 'tooling' not in names)
 
     label = Text(Text='%s\nt = %.1f min' % (os.path.basename(os.path.normpath(run_dir)),
