@@ -140,6 +140,8 @@ namespace hotpress::coupling
       std::printf("hotpress run %s -> %s\n  %s\n", scene.file.c_str(), out.c_str(),
                   scene.run.title.c_str());
     const RunResult r = run_scene(scene, opt);
+    for (const auto &w : r.warnings)
+      std::fprintf(stderr, "hotpress run: warning: %s\n", w.c_str());
     if (!o.quiet)
       {
         if (!r.measured.empty())

@@ -89,6 +89,10 @@ namespace hotpress::coupling
       // results
       double max_rate = 0.0, rho_at_max_rate = 0.0, t_max_rate = 0.0, T_max_rate = 0.0;
       double max_energy_ratio = 0.0;
+      double worst_pressure_ratio = -1.0, worst_pressure_time = 0.0; ///< < 0: held throughout
+      double worst_dynamic_ratio = 0.0, worst_dynamic_time = 0.0;
+      bool   dynamic_without_load = false;
+      unsigned dynamic_rows = 0;
       bool   stopped_early = false;
       std::vector<Json>        stages;
       std::vector<std::string> warnings;
@@ -149,6 +153,7 @@ namespace hotpress::coupling
       r.summary = summary_;
       if (measured_)
         r.measured = measured_->points(), r.rms_error = measured_->rms_error();
+      r.warnings = s_.warnings;
       return r;
     }
 
@@ -190,7 +195,8 @@ namespace hotpress::coupling
       has_die_ = dem_->walls().present[dem::die_wall] && R0_ > 0.0;
       if (has_die_)
         dem_->walls().radius = die_radius(0.0);
-      reference_ = dem::measure(*dem_);
+      reference_    = dem::measure(*dem_);
+      initial_mass_ = dem_->particles().total_mass();
       z_top0_    = dem_->walls().z_top;
       summary_["specimen"]["particles"]                = specimen.size();
       summary_["specimen"]["initial_relative_density"] = reference_.relative_density;
@@ -681,6 +687,47 @@ namespace hotpress::coupling
         s_.t_max_rate = s_.t, s_.T_max_rate = schedule_.temperature(s_.t);
       s_.max_energy_ratio =
         std::max(s_.max_energy_ratio, schedule_.stage() == Stage::loading ? 0.0 : m.energy_ratio);
+      // the pressure is not held: the specimen shrinks faster than the punch may follow
+      const Stage  st     = schedule_.stage();
+      const double target = schedule_.pressure(s_.t);
+      const bool   held   = st == Stage::heating || st == Stage::holding || st == Stage::cooling;
+      if (held && has_die_ && target > 0.0 && m.top_stress < 0.8 * target &&
+          (s_.worst_pressure_ratio < 0.0 || m.top_stress / target < s_.worst_pressure_ratio))
+        {
+          s_.worst_pressure_ratio = m.top_stress / target;
+          s_.worst_pressure_time  = s_.t;
+        }
+      // not quasi-static: kinetic energy above the elastic energy of the packing
+      // (kinetic energy above the elastic energy in 3 history rows running:
+      // a transient, e.g. at activation, is not flagged)
+      s_.dynamic_rows = held && has_die_ && m.energy_ratio > 1.0 ? s_.dynamic_rows + 1 : 0;
+      if (s_.dynamic_rows >= 3 && m.energy_ratio > s_.worst_dynamic_ratio)
+        s_.worst_dynamic_ratio = m.energy_ratio, s_.worst_dynamic_time = s_.t,
+        s_.dynamic_without_load = !(target > 0.0);
+    }
+
+    /// Warnings for what the run did not do as asked (summary.json and the console).
+    void diagnose()
+    {
+      if (s_.worst_pressure_ratio >= 0.0)
+        s_.warnings.push_back(
+          "the punch stress fell to " + format_number(100.0 * s_.worst_pressure_ratio, 3) +
+          " % of the target at t = " + format_number(s_.worst_pressure_time / 60.0, 4) +
+          " min: the specimen shrank faster than the punch may follow; raise 'Pressure "
+          "control/maximum punch speed [um/min]' or lower 'Process/heating rate [degC/min]'");
+      if (s_.worst_dynamic_ratio > 0.0 && s_.dynamic_without_load)
+        s_.warnings.push_back(
+          "kinetic/elastic energy ratio " + format_number(s_.worst_dynamic_ratio, 3) + " at t = " +
+          format_number(s_.worst_dynamic_time / 60.0, 4) +
+          " min without load: with no pressure and no gravity nothing holds the packing together "
+          "and the particles drift apart instead of sintering; set a small 'Process/pressure "
+          "[MPa]' (e.g. 0.05)");
+      else if (s_.worst_dynamic_ratio > 0.0)
+        s_.warnings.push_back(
+          "kinetic/elastic energy ratio " + format_number(s_.worst_dynamic_ratio, 3) +
+          " under load at t = " + format_number(s_.worst_dynamic_time / 60.0, 4) +
+          " min: the packing was not quasi-static there; lower 'Time integration/mass scaling' "
+          "or 'Process/heating rate [degC/min]'");
     }
 
     // ------------------------------------------------------------ summary
@@ -691,6 +738,7 @@ namespace hotpress::coupling
         {
           const auto &m = s_.current;
           r["final_relative_density"]        = m.relative_density;
+          r["mass_relative_change"]          = dem_->particles().total_mass() / initial_mass_ - 1.0;
           r["initial_relative_density"]      = reference_.relative_density;
           r["max_densification_rate_per_s"]  = s_.max_rate;
           r["relative_density_at_max_rate"]  = s_.rho_at_max_rate;
@@ -729,6 +777,8 @@ namespace hotpress::coupling
             }
         }
       summary_["results"] = r;
+      if (dem_)
+        diagnose();
       Json w              = Json::array();
       for (const auto &x : s_.warnings)
         w.push_back(x);
@@ -762,6 +812,7 @@ namespace hotpress::coupling
     double                                 next_vtk_ = 0.0, last_vtk_time_ = -INFINITY;
     bool                                   in_trial_ = false; ///< iterated scheme: no output
     // fixed after set-up
+    double            initial_mass_ = 0.0; ///< [kg] (scaled masses), for the conservation check
     double            stop_time_ = 0.0; ///< [s]; 0: none (Run/stop time, RunOptions::stop_time)
     dem::Measurements reference_;
     double            R0_ = 0.0, z_top0_ = 0.0;

@@ -17,6 +17,7 @@
 #include "coupling/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace hotpress::coupling
 {
@@ -37,6 +38,7 @@ namespace hotpress::coupling
     /// Model against measurement at the measured instants (empty if none).
     std::vector<MeasuredComparison::Point> measured;
     double rms_error = NAN; ///< of model - measured (NaN if no data)
+    std::vector<std::string> warnings; ///< what the run did not do as asked (also in summary.json)
   };
 
   /// Runs @p scene, writing into options.output_dir (which must be prepared).

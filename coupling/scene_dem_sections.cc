@@ -36,7 +36,7 @@ namespace hotpress::coupling
   {
     prm.enter_subsection("Powder");
     prm.declare_entry("Young's modulus [GPa]", "20:183, 1400:150",
-                      P::Table("temperature [degC]", -273.15, 5000, "E [GPa]", 1e-3, 1e4),
+                      P::Table("temperature [degC]", -273.15, 5000, "E [GPa]", 1e-3, 1e5),
                       "E(T) of the powder material, linear between the points (MODEL.md 3).");
     prm.declare_entry("Poisson's ratio at 0 K", "0.307", P::Number(-1, 0.5, "", P::Number::End::open, P::Number::End::open),
                       "nu(T) = nu_0 + nu_1 T[K] (MODEL.md 3): nu_0.");

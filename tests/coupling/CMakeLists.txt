@@ -37,3 +37,10 @@ hotpress_add_gtest(test_cold_compaction
   LIBS hotpress_coupling
   DEAL_II ON
   LABELS integration)
+
+# Reduced versions of inputs/extreme/: stable, or stopped/warned with a diagnostic.
+hotpress_add_gtest(test_extreme_cases
+  SOURCES test_extreme_cases.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS integration)

@@ -1,0 +1,171 @@
+// Reduced versions of the extreme scenes in inputs/extreme/ (shortened with
+// Run/stop time and, where the interesting part comes late, a faster
+// heating rate). Each must either run stably -- finite state, relative
+// density in [0, 1.25] (the envelope density of MODEL.md 8 passes 1 when
+// sintering overlaps grow, docs/model.md), mass conserved -- or stop early
+// with a diagnostic naming the cause and the entry to change. Where a run
+// completes but did not do what was asked (pressure not held, not
+// quasi-static) it must say so in its warnings: never a silent wrong result.
+#include "common/csv.h"
+#include "coupling/process_run.h"
+#include "coupling/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace hotpress;
+using namespace hotpress::coupling;
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct Outcome
+  {
+    bool                     completed = false;
+    std::string              error;
+    std::vector<std::string> warnings;
+    std::vector<double>      rho;
+    double                   mass_change = NAN;
+  };
+
+  Outcome run(const std::string &name, std::vector<std::string> overrides)
+  {
+    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
+    const Scene scene = load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/extreme/" + name + ".prm",
+                                   overrides);
+    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "extreme" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions opt;
+    opt.output_dir = dir.string();
+    opt.quiet      = true;
+    Outcome o;
+    try
+      {
+        const RunResult r = run_scene(scene, opt);
+        o.completed       = true;
+        o.warnings        = r.warnings;
+        o.mass_change     = r.summary.at("results").at("mass_relative_change").number();
+      }
+    catch (const std::exception &e)
+      {
+        o.error = e.what();
+      }
+    if (fs::exists(dir / "history.csv"))
+      o.rho = read_csv((dir / "history.csv").string()).numeric_column("relative_density");
+    std::printf("[extreme] %-18s %s%s; rho %.3f -> %.3f%s\n", name.c_str(),
+                o.completed ? "completed" : "stopped: ", o.error.c_str(),
+                o.rho.empty() ? NAN : o.rho.front(), o.rho.empty() ? NAN : o.rho.back(),
+                o.warnings.empty() ? "" : ("; warning: " + o.warnings.back()).c_str());
+    return o;
+  }
+
+  bool has_warning(const Outcome &o, const std::string &part)
+  {
+    for (const auto &w : o.warnings)
+      if (w.find(part) != std::string::npos)
+        return true;
+    return false;
+  }
+
+  /// Stable (finite, density in range, mass kept) or stopped with a diagnostic.
+  void expect_stable_or_diagnosed(const Outcome &o)
+  {
+    if (!o.completed)
+      {
+        // a diagnostic names the cause and the entry to change (quoted)
+        EXPECT_NE(o.error.find("'"), std::string::npos) << o.error;
+        return;
+      }
+    ASSERT_FALSE(o.rho.empty());
+    for (const double r : o.rho)
+      {
+        EXPECT_TRUE(std::isfinite(r));
+        EXPECT_GE(r, 0.0);
+        EXPECT_LE(r, 1.25);
+      }
+    EXPECT_EQ(o.mass_change, 0.0) << "mass is conserved";
+  }
+
+  const std::string fast = "Process/heating rate [degC/min]=100";
+} // namespace
+
+TEST(Extreme, HoldingNearMelting)
+{
+  const Outcome o = run("near_melting", {fast, "Run/stop time [min]=30"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+  EXPECT_GT(o.rho.back(), 0.8) << "fast densification at 1600 degC";
+}
+
+TEST(Extreme, HeatingAt500DegreesPerMinuteSaysThePressureWasNotHeld)
+{
+  const Outcome o = run("fast_heating", {"Run/stop time [min]=12"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+  EXPECT_TRUE(has_warning(o, "maximum punch speed")) << "the punch could not follow";
+}
+
+TEST(Extreme, ThreeHundredMegapascals)
+{
+  const Outcome o = run("high_pressure", {fast, "Run/stop time [min]=25"});
+  expect_stable_or_diagnosed(o);
+}
+
+TEST(Extreme, YoungsModulusTimesHundred)
+{
+  const Outcome o = run("stiff_particles", {"Run/stop time [min]=5"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+}
+
+TEST(Extreme, BarelyTouchingAtActivation)
+{
+  const Outcome o = run("barely_touching", {fast, "Run/stop time [min]=30"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+}
+
+TEST(Extreme, MassScaling1e20SaysItIsNotQuasiStatic)
+{
+  const Outcome o = run("beta_1e20", {fast, "Run/stop time [min]=30"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+  EXPECT_TRUE(has_warning(o, "mass scaling")) << "inertia matters at beta = 1e20";
+}
+
+TEST(Extreme, SoftDieCoupledIteratedIsStable)
+{
+  const Outcome o = run("soft_die_coupled", {"Run/stop time [min]=5"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+}
+
+TEST(Extreme, FreeSinteringWithoutLoadSaysNothingHoldsThePacking)
+{
+  const Outcome o = run("free_sintering", {fast, "Run/stop time [min]=25"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+  EXPECT_TRUE(has_warning(o, "without load"));
+}
+
+TEST(Extreme, SingleParticle)
+{
+  const Outcome o = run("single_particle", {"Process/isothermal duration [min]=2"});
+  expect_stable_or_diagnosed(o);
+  ASSERT_TRUE(o.completed) << o.error;
+}
+
+TEST(Extreme, TwoParticles)
+{
+  const Outcome o = run("two_particles", {"Process/isothermal duration [min]=5"});
+  ASSERT_TRUE(o.completed) << o.error;
+  EXPECT_EQ(o.mass_change, 0.0);
+  EXPECT_TRUE(o.warnings.empty()) << o.warnings.front();
+  EXPECT_GT(o.rho.back(), o.rho.front()) << "the pair approaches";
+}
