@@ -61,3 +61,28 @@ TEST(ColdCompaction, ServoReachesAndHoldsItsTargetAndThePackingDensifies)
   EXPECT_GT(bottom_loaded, 0.5 * p);
   EXPECT_LT(std::fabs(top.back()), 0.5) << "unloaded";
 }
+
+TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
+{
+  // two threads (the gather path), twice: every column but the wall clock equal as text
+  auto run_once = [](const std::string &name) {
+    const Scene scene = load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/cold_compaction.prm",
+                                   {"Run/threads=2", "Output/plots=false", "Run/stop time [min]=4"});
+    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    RunOptions opt;
+    opt.output_dir = dir.string();
+    opt.quiet      = true;
+    run_scene(scene, opt);
+    return read_csv((dir / "history.csv").string());
+  };
+  const CsvTable a = run_once("determinism_a"), b = run_once("determinism_b");
+  ASSERT_EQ(a.header, b.header);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::size_t wall = a.column("wall_time_s");
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    for (std::size_t c = 0; c < a.header.size(); ++c)
+      if (c != wall)
+        ASSERT_EQ(a.rows[r][c], b.rows[r][c]) << a.header[c] << ", row " << r;
+}
