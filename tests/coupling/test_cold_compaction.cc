@@ -3,33 +3,20 @@
 // overshoot and holds it; the density rises a little under the load; the
 // bottom punch carries less than the top (wall friction); unloading returns
 // the punch stress to zero.
-#include "common/csv.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "scene_run_utils.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 using namespace hotpress;
 using namespace hotpress::coupling;
-namespace fs = std::filesystem;
 
 TEST(ColdCompaction, ServoReachesAndHoldsItsTargetAndThePackingDensifies)
 {
-  const Scene scene = load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/cold_compaction.prm",
-                                 {"Run/threads=1", "Output/plots=false"});
-  const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "cold_compaction";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  RunOptions opt;
-  opt.output_dir = dir.string();
-  opt.quiet      = true;
-  run_scene(scene, opt);
-  const CsvTable h      = read_csv((dir / "history.csv").string());
+  const CsvTable h      = hotpress::testing::run_input("cold_compaction.prm", {}, "cold_compaction").history();
   const auto     t      = h.numeric_column("time_s");
   const auto     target = h.numeric_column("target_stress_MPa");
   const auto     top    = h.numeric_column("punch_stress_MPa");
@@ -66,16 +53,8 @@ TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
 {
   // two threads (the gather path), twice: every column but the wall clock equal as text
   auto run_once = [](const std::string &name) {
-    const Scene scene = load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/cold_compaction.prm",
-                                   {"Run/threads=2", "Output/plots=false", "Run/stop time [min]=4"});
-    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    RunOptions opt;
-    opt.output_dir = dir.string();
-    opt.quiet      = true;
-    run_scene(scene, opt);
-    return read_csv((dir / "history.csv").string());
+    return hotpress::testing::run_input("cold_compaction.prm", {"Run/threads=2", "Run/stop time [min]=4"}, name)
+      .history();
   };
   const CsvTable a = run_once("determinism_a"), b = run_once("determinism_b");
   ASSERT_EQ(a.header, b.header);
@@ -83,6 +62,9 @@ TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
   const std::size_t wall = a.column("wall_time_s");
   for (std::size_t r = 0; r < a.rows.size(); ++r)
     for (std::size_t c = 0; c < a.header.size(); ++c)
-      if (c != wall)
+      {
+        if (c == wall)
+          continue;
         ASSERT_EQ(a.rows[r][c], b.rows[r][c]) << a.header[c] << ", row " << r;
+      }
 }

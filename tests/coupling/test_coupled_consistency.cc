@@ -19,6 +19,7 @@
 #include "coupling/process_run.h"
 #include "coupling/scene.h"
 #include "coupling/tooling.h"
+#include "scene_run_utils.h"
 
 #include <gtest/gtest.h>
 
@@ -50,18 +51,11 @@ namespace
   RunRecord run(const std::string &name, const std::string &scene_file, std::vector<std::string> overrides,
           const double stop_min = 10.0)
   {
-    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false",
-                                         "Run/stop time [min]=" + std::to_string(stop_min)});
-    const Scene      scene = load_scene(inputs + scene_file, overrides);
-    const fs::path   dir   = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "coupled" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    RunOptions opt;
-    opt.output_dir = dir.string();
-    opt.quiet      = true;
-    RunRecord r;
-    r.summary            = run_scene(scene, opt).summary;
-    const CsvTable table = read_csv((dir / "history.csv").string());
+    overrides.push_back("Run/stop time [min]=" + std::to_string(stop_min));
+    const hotpress::testing::SceneRun sr = hotpress::testing::run_input(scene_file, std::move(overrides), "coupled/" + name);
+    RunRecord               r;
+    r.summary            = sr.result.summary;
+    const CsvTable table = sr.history();
     for (const auto &row : table.rows)
       {
         std::map<std::string, double> m;

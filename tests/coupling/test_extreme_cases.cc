@@ -6,9 +6,7 @@
 // with a diagnostic naming the cause and the entry to change. Where a run
 // completes but did not do what was asked (pressure not held, not
 // quasi-static) it must say so in its warnings: never a silent wrong result.
-#include "common/csv.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "scene_run_utils.h"
 
 #include <gtest/gtest.h>
 
@@ -35,19 +33,12 @@ namespace
 
   Outcome run(const std::string &name, std::vector<std::string> overrides)
   {
-    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
-    const Scene scene = load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/extreme/" + name + ".prm",
-                                   overrides);
     const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "extreme" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    RunOptions opt;
-    opt.output_dir = dir.string();
-    opt.quiet      = true;
-    Outcome o;
+    Outcome        o;
     try
       {
-        const RunResult r = run_scene(scene, opt);
+        const RunResult r =
+          hotpress::testing::run_input("extreme/" + name + ".prm", std::move(overrides), "extreme/" + name).result;
         o.completed       = true;
         o.warnings        = r.warnings;
         o.mass_change     = r.summary.at("results").at("mass_relative_change").number();

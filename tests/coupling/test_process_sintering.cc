@@ -6,10 +6,8 @@
 //  * a short process (fast heating to 1400 degC, short hold, fast cooling):
 //    the density rises in the sintering stages, is kept on cooling below the
 //    activation temperature, and the bonds stay cohesive.
-#include "common/csv.h"
 #include "common/units.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "scene_run_utils.h"
 
 #include <gtest/gtest.h>
 
@@ -34,18 +32,8 @@ namespace
 
   History run(const std::string &name, std::vector<std::string> overrides)
   {
-    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
-    const Scene scene =
-      load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/process_I.prm", overrides);
-    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "process" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    RunOptions opt;
-    opt.output_dir = dir.string();
-    opt.quiet      = true;
-    run_scene(scene, opt);
     History h;
-    h.table = read_csv((dir / "history.csv").string());
+    h.table = hotpress::testing::run_input("process_I.prm", std::move(overrides), "process/" + name).history();
     h.t     = h.table.numeric_column("time_s");
     h.T     = h.table.numeric_column("temperature_C");
     h.rho   = h.table.numeric_column("relative_density");

@@ -32,6 +32,8 @@
 #include "coupling/sundials_adapter.h"
 #include "dem/powder_material.h"
 
+#include "scene_run_utils.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -175,17 +177,10 @@ namespace
   /// Runs the shipped scene for @p minutes through run_scene and reads its history.
   History run_scene_history(const double minutes)
   {
-    const Scene scene = load_scene(scene_file, {"Run/threads=1", "Output/plots=false",
-                                                "Process/isothermal duration [min]=" +
-                                                  std::to_string(minutes)});
-    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "two_particle";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    RunOptions opt;
-    opt.output_dir = dir.string();
-    opt.quiet      = true;
-    run_scene(scene, opt);
-    const CsvTable table = read_csv((dir / "history.csv").string());
+    const CsvTable table =
+      hotpress::testing::run_input("two_particle_sintering.prm",
+                         {"Process/isothermal duration [min]=" + std::to_string(minutes)}, "two_particle")
+        .history();
     History h;
     h.t             = table.numeric_column("time_s");
     h.distance      = table.numeric_column("centre_distance_m");

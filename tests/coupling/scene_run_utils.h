@@ -1,0 +1,40 @@
+#pragma once
+// Shared by the tests that run shipped scenes through the library: a scene
+// from inputs/ with overrides (one thread and no plots unless overridden),
+// run quietly into a fresh build/test_output/NAME, its history read back.
+#include "common/csv.h"
+#include "coupling/process_run.h"
+#include "coupling/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hotpress::testing
+{
+  struct SceneRun
+  {
+    coupling::RunResult   result;
+    std::filesystem::path dir;
+    CsvTable history() const { return read_csv((dir / "history.csv").string()); }
+  };
+
+  /// @p input is relative to inputs/ (e.g. "process_I.prm", "extreme/beta_1e20.prm").
+  /// Exceptions of the run (a stopped run) propagate; the directory keeps what was written.
+  inline SceneRun run_input(const std::string &input, std::vector<std::string> overrides,
+                            const std::string &name)
+  {
+    overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
+    const coupling::Scene scene =
+      coupling::load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/" + input, overrides);
+    SceneRun r;
+    r.dir = std::filesystem::path(HOTPRESS_BINARY_DIR) / "test_output" / name;
+    std::filesystem::remove_all(r.dir);
+    std::filesystem::create_directories(r.dir);
+    coupling::RunOptions opt;
+    opt.output_dir = r.dir.string();
+    opt.quiet      = true;
+    r.result       = coupling::run_scene(scene, opt);
+    return r;
+  }
+} // namespace hotpress::testing
