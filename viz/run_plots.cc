@@ -11,6 +11,9 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 namespace hotpress::viz
 {
@@ -252,55 +255,69 @@ namespace hotpress::viz
       return p;
     }
 
-    PlotScript travel_plot(const std::string &run_name, const CsvHeader &h)
+    /// One series of curves sharing an axis: (column, title, style, factor).
+    struct AxisCurves
     {
-      PlotScript p{"travel", "", ""};
-      const bool punch = h.has("punch_travel_m"), ram = h.has("ram_travel_m");
-      if (!punch && !ram)
-        return p.skip_reason = "no punch_travel_m or ram_travel_m column", p;
-      std::string s = preamble(p.name, run_name + ": punch and ram travel", "../history.csv",
-                               "punch travel (DEM) and ram travel (press) against time");
+      std::string                                                  label; ///< axis label
+      std::vector<std::tuple<std::string, std::string, std::string, double>> curves;
+    };
+
+    /// A plot against time with @p left on the first axis and @p right on the
+    /// second -- or on the first if no left curve's column exists. Skipped
+    /// (with @p skip_reason) if no column of either exists.
+    PlotScript time_plot_two_axes(const std::string &name, const std::string &title,
+                                  const std::string &description, const std::string &skip_reason,
+                                  const CsvHeader &h, const AxisCurves &left, const AxisCurves &right)
+    {
+      PlotScript p{name, "", ""};
+      auto present = [&h](const AxisCurves &a) {
+        for (const auto &c : a.curves)
+          if (h.has(std::get<0>(c)))
+            return true;
+        return false;
+      };
+      const bool has_left = present(left), has_right = present(right);
+      if (!has_left && !has_right)
+        return p.skip_reason = skip_reason, p;
+      std::string s = preamble(name, title, "../history.csv", description);
       s += "set xlabel 'time [min]'\n";
       std::vector<Curve> curves;
-      if (punch)
+      if (has_left)
         {
-          s += "set ylabel 'punch travel of the DEM specimen [µm]'\n";
-          curves.push_back({"punch_travel_m", line_curve(time_x, "punch_travel_m", "punch travel (DEM)", "lw 2", 1e6)});
+          s += "set ylabel '" + left.label + "'\n";
+          for (const auto &[col, t, style, f] : left.curves)
+            curves.push_back({col, line_curve(time_x, col, t, style, f)});
         }
-      if (ram)
+      if (has_right)
         {
-          // on the second axis next to the DEM travel, else on the first
-          s += punch ? "set ytics nomirror\nset y2tics\nset y2label 'ram travel [mm]'\n"
-                     : "set ylabel 'ram travel [mm]'\n";
-          curves.push_back({"ram_travel_m", line_curve(time_x, "ram_travel_m", punch ? "ram travel (axis right)" : "ram travel", "dt 2", 1e3, punch)});
+          s += has_left ? "set ytics nomirror\nset y2tics\nset y2label '" + right.label + "'\n"
+                        : "set ylabel '" + right.label + "'\n";
+          for (const auto &[col, t, style, f] : right.curves)
+            curves.push_back({col, line_curve(time_x, col, has_left ? t + " (axis right)" : t, style, f, has_left)});
         }
       p.script = s + plot_command(curves, h) + "\n";
       return p;
     }
 
+    PlotScript travel_plot(const std::string &run_name, const CsvHeader &h)
+    {
+      return time_plot_two_axes(
+        "travel", run_name + ": punch and ram travel",
+        "punch travel (DEM) and ram travel (press) against time",
+        "no punch_travel_m or ram_travel_m column", h,
+        {"punch travel of the DEM specimen [µm]", {{"punch_travel_m", "punch travel (DEM)", "lw 2", 1e6}}},
+        {"ram travel [mm]", {{"ram_travel_m", "ram travel", "dt 2", 1e3}}});
+    }
+
     PlotScript tooling_plot(const std::string &run_name, const CsvHeader &h)
     {
-      PlotScript p{"tooling", "", ""};
-      const bool strain = h.has("bore_radial_strain");
-      const bool stress = h.has("max_von_mises_MPa") || h.has("max_hoop_stress_MPa");
-      if (!strain && !stress)
-        return p.skip_reason = "no tooling columns (bore_radial_strain, max_von_mises_MPa)", p;
-      std::string s = preamble(p.name, run_name + ": tooling", "../history.csv",
-                               "bore strain and tooling stresses against time");
-      s += "set xlabel 'time [min]'\n";
-      std::vector<Curve> curves;
-      if (strain)
-        {
-          s += "set ylabel 'bore radial strain [1e-3]'\n";
-          curves.push_back({"bore_radial_strain", line_curve(time_x, "bore_radial_strain", "bore radial strain", "lw 2", 1e3)});
-        }
-      if (stress)
-        s += strain ? "set ytics nomirror\nset y2tics\nset y2label 'tooling stress [MPa]'\n"
-                    : "set ylabel 'tooling stress [MPa]'\n";
-      curves.push_back({"max_von_mises_MPa", line_curve(time_x, "max_von_mises_MPa", strain ? "max von Mises (axis right)" : "max von Mises", "dt 2 lc rgb '#2ca02c'", 1.0, strain)});
-      curves.push_back({"max_hoop_stress_MPa", line_curve(time_x, "max_hoop_stress_MPa", strain ? "max hoop stress (axis right)" : "max hoop stress", "dt 4 lc rgb '#d62728'", 1.0, strain)});
-      p.script = s + plot_command(curves, h) + "\n";
-      return p;
+      return time_plot_two_axes(
+        "tooling", run_name + ": tooling", "bore strain and tooling stresses against time",
+        "no tooling columns (bore_radial_strain, max_von_mises_MPa)", h,
+        {"bore radial strain [1e-3]", {{"bore_radial_strain", "bore radial strain", "lw 2", 1e3}}},
+        {"tooling stress [MPa]",
+         {{"max_von_mises_MPa", "max von Mises", "dt 2 lc rgb '#2ca02c'", 1.0},
+          {"max_hoop_stress_MPa", "max hoop stress", "dt 4 lc rgb '#d62728'", 1.0}}});
     }
 
     /// Writes DIR/NAME.gp and runs it in DIR; records the result.
