@@ -17,6 +17,7 @@ add_library(hotpress_coupling
   cli_plot.cc
   cli_bench.cc
   cli_study.cc
+  checkpoint.cc
 )
 target_include_directories(hotpress_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hotpress_coupling PUBLIC hotpress_dem hotpress_fem hotpress_viz hotpress_parameters VTK::CommonCore)

@@ -130,18 +130,45 @@ namespace hotpress::coupling
 
   int command_run(const CliOptions &o)
   {
-    const Scene       scene = load_or_throw(o, "run");
-    const std::string out   = o.output.empty() ? default_output(scene.file) : o.output;
-    prepare_output_directory(out, o.force);
     RunOptions opt;
+    opt.quiet = o.quiet;
+    std::string out;
+    Scene       scene;
+    if (!o.resume.empty())
+      {
+        // continue a run from DIR/checkpoint.bin: the scene of the run (default DIR/scene.prm)
+        out = o.resume;
+        if (!fs::is_directory(out))
+          throw std::invalid_argument("--resume '" + out + "': no such run directory");
+        if (!o.output.empty() && fs::path(o.output) != fs::path(out))
+          throw std::invalid_argument("--resume DIR continues in DIR: --output must be omitted or the same");
+        if (o.positional.size() > 1)
+          throw std::invalid_argument("'hotpress run' needs at most one scene file with --resume");
+        scene      = load_scene(o.positional.empty() ? (fs::path(out) / "scene.prm").string() : o.positional[0],
+                                o.overrides);
+        opt.resume = true;
+      }
+    else
+      {
+        scene = load_or_throw(o, "run");
+        out   = o.output.empty() ? default_output(scene.file) : o.output;
+        prepare_output_directory(out, o.force);
+      }
     opt.output_dir = out;
-    opt.quiet      = o.quiet;
     if (!o.quiet)
       std::printf("hotpress run %s -> %s\n  %s\n", scene.file.c_str(), out.c_str(),
                   scene.run.title.c_str());
     const RunResult r = run_scene(scene, opt);
     for (const auto &w : r.warnings)
       std::fprintf(stderr, "hotpress run: warning: %s\n", w.c_str());
+    if (r.interrupted)
+      {
+        std::fprintf(stderr,
+                     "hotpress run: stopped by a signal; the state is in %s/checkpoint.bin. "
+                     "Continue with: hotpress run %s --resume %s\n",
+                     out.c_str(), scene.file.c_str(), out.c_str());
+        return 130;
+      }
     if (!o.quiet)
       {
         if (!r.measured.empty())
@@ -239,12 +266,19 @@ namespace hotpress::coupling
   const std::vector<Command> &commands()
   {
     static const std::vector<Command> table{
-      {"run", "run a scene", "hotpress run SCENE [--output DIR] [--set \"Sub/entry=value\" ...] [--force] [--quiet]",
+      {"run", "run a scene", "hotpress run SCENE [--output DIR] [--set \"Sub/entry=value\" ...] [--force] [--quiet]\n"
+       "       hotpress run [SCENE] --resume DIR [--set ...]",
        "Runs the scene: the modules it needs (particles, sintering, tooling), the process\n"
        "schedule, and writes DIR/history.csv, DIR/summary.json and DIR/scene.prm.\n"
        "DIR defaults to results/<scene name>; an existing non-empty DIR is refused unless\n"
        "--force is given and it holds an earlier run. --set overrides an entry with the\n"
-       "same validation as the file (several --set allowed).",
+       "same validation as the file (several --set allowed).\n"
+       "Checkpoints: every 'Output/checkpoint interval [min]' of simulated time, and when the run\n"
+       "is stopped by SIGINT (Ctrl-C) or SIGTERM (exit code 130), the whole state goes to\n"
+       "DIR/checkpoint.bin. --resume DIR continues the run in DIR from it (the scene defaults to\n"
+       "DIR/scene.prm and must be the one of the run); history.csv continues without lost or\n"
+       "repeated rows, and the result is bitwise that of an uninterrupted run for DEM-only scenes\n"
+       "(coupled: within the tooling solver's round-off).",
        command_run},
       {"check", "validate a scene without running it", "hotpress check SCENE [--set \"Sub/entry=value\" ...]",
        "Parses and validates the scene (patterns, ranges, files it names, contradictions).\n"

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace hotpress::coupling
@@ -29,6 +30,7 @@ namespace hotpress::coupling
       double      measured;         ///< relative density
       double      model = NAN;      ///< relative density of the model at the instant
       double      time_s = NAN;     ///< run time of the instant [s]
+      auto        tie() { return std::tie(label, t_heating_min, measured, model, time_s); }
     };
 
     /// Reads columns t_heating_min and relative_density (others optional:
@@ -45,6 +47,9 @@ namespace hotpress::coupling
     double rms_error() const;
     Json   json() const;
     const std::string &file() const { return file_; }
+
+    /// Every member, for checkpoints (coupling/checkpoint.h).
+    auto tie() { return std::tie(file_, points_, next_); }
 
   private:
     std::string        file_;

@@ -2,6 +2,7 @@
 
 #include "common/csv.h"
 #include "common/units.h"
+#include "coupling/checkpoint.h"
 #include "coupling/measured_data.h"
 #include "coupling/progress.h"
 #include "coupling/run_output.h"
@@ -15,6 +16,7 @@
 #include "viz/run_visualization.h"
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -67,6 +69,42 @@ namespace hotpress::coupling
       void reset() { *this = LoadAccumulator{}; }
     };
 
+    /// Set by SIGINT/SIGTERM while a run is in its time loop: the run writes a
+    /// checkpoint at the next consistent point and stops (hotpress run --resume).
+    volatile std::sig_atomic_t stop_signal = 0;
+    extern "C" void on_stop_signal(int) { stop_signal = 1; }
+
+    /// Installs the handlers for the lifetime of the object, restores the old ones.
+    class StopSignals
+    {
+    public:
+      StopSignals()
+      {
+        stop_signal = 0;
+        old_int_    = std::signal(SIGINT, on_stop_signal);
+        old_term_   = std::signal(SIGTERM, on_stop_signal);
+      }
+      ~StopSignals()
+      {
+        std::signal(SIGINT, old_int_);
+        std::signal(SIGTERM, old_term_);
+      }
+      StopSignals(const StopSignals &)            = delete;
+      StopSignals &operator=(const StopSignals &) = delete;
+
+    private:
+      void (*old_int_)(int);
+      void (*old_term_)(int);
+    };
+
+    /// What a checkpoint holds besides the snapshot of the run.
+    struct CheckpointExtras
+    {
+      double        next_vtk = 0.0, last_vtk_time = -INFINITY;
+      std::uint64_t history_bytes = 0, history_rows = 0;
+      auto          tie() { return std::tie(next_vtk, last_vtk_time, history_bytes, history_rows); }
+    };
+
     /// Everything of a run that evolves besides the DEM system, the
     /// schedule, the servo and the measured comparison: copyable, so that a
     /// coupling interval can be tried and committed (iterated scheme) and a
@@ -94,8 +132,22 @@ namespace hotpress::coupling
       bool   dynamic_without_load = false;
       unsigned dynamic_rows = 0;
       bool   stopped_early = false;
-      std::vector<Json>        stages;
+      std::vector<std::string> stages; ///< JSON text of each stage's end
       std::vector<std::string> warnings;
+      double next_checkpoint = 0.0; ///< [s]
+      bool   interrupted     = false; ///< stopped by SIGINT/SIGTERM (a checkpoint was written)
+      /// Every member, for checkpoints (coupling/checkpoint.h).
+      auto tie()
+      {
+        return std::tie(t, dt, last_row_time, densification_rate, next_history, steps, at_rest,
+                        current, bore, loads, tooling_state, last_loads, next_exchange,
+                        balance_error, last_residual, exchanges, last_iterations,
+                        max_iterations_used, unconverged_intervals, max_rate, rho_at_max_rate,
+                        t_max_rate, T_max_rate, max_energy_ratio, worst_pressure_ratio,
+                        worst_pressure_time, worst_dynamic_ratio, worst_dynamic_time,
+                        dynamic_without_load, dynamic_rows, stopped_early, stages, warnings,
+                        next_checkpoint, interrupted);
+      }
     };
   } // namespace
 
@@ -113,6 +165,9 @@ namespace hotpress::coupling
 
     RunResult run()
     {
+      // a resumed run reads and verifies its whole checkpoint before anything is written
+      if (options_.resume)
+        parse_checkpoint(read_checkpoint_file(options_.output_dir));
       summary_["scene"]    = Json::raw(scene_.json_as_run);
       summary_["versions"] = version_info();
       write_text_file(options_.output_dir + "/scene.prm", scene_.prm_as_run);
@@ -130,7 +185,8 @@ namespace hotpress::coupling
         setup();
       }
       {
-        auto t = timer_.scope(scene_.needs_particles() ? "time loop" : "tooling loop");
+        auto              t = timer_.scope(scene_.needs_particles() ? "time loop" : "tooling loop");
+        const StopSignals signals;
         if (scene_.needs_particles())
           particle_loop();
         else
@@ -153,11 +209,22 @@ namespace hotpress::coupling
       r.summary = summary_;
       if (measured_)
         r.measured = measured_->points(), r.rms_error = measured_->rms_error();
-      r.warnings = s_.warnings;
+      r.warnings    = s_.warnings;
+      r.interrupted = s_.interrupted;
       return r;
     }
 
   private:
+    /// What a trial needs to restore: the run state and every stateful piece.
+    struct Snapshot
+    {
+      RunState                 run;
+      dem::DemSystem::State    dem;
+      ProcessSchedule::State   schedule;
+      double                   servo_filter = 0.0;
+      std::optional<MeasuredComparison> measured;
+    };
+
     // ------------------------------------------------------------------ setup
     void setup()
     {
@@ -210,8 +277,123 @@ namespace hotpress::coupling
         measured_ = std::make_unique<MeasuredComparison>(scene_.measured.file);
       s_.current = reference_;
       add_particle_columns();
-      history_.open(options_.output_dir + "/history.csv");
       s_.dt = dem_->stable_time_step();
+      if (resumed_)
+        apply_checkpoint();
+      else
+        history_.open(history_file());
+    }
+
+    std::string history_file() const { return options_.output_dir + "/history.csv"; }
+
+    // ------------------------------------------------------------ checkpoints
+    /// The payload in both directions (coupling/checkpoint.h): one list.
+    template <class A>
+    void checkpoint_io(A &a, Snapshot &sn, CheckpointExtras &x, viz::RunVisualization *vis)
+    {
+      io(a, sn.run);
+      io(a, sn.dem);
+      io(a, sn.schedule);
+      io(a, sn.servo_filter);
+      bool has_measured = sn.measured.has_value();
+      io(a, has_measured);
+      if (has_measured != (measured_ != nullptr || !scene_.measured.file.empty()))
+        throw CheckpointError("the checkpoint and the scene disagree on measured data");
+      if (has_measured)
+        {
+          if (!sn.measured)
+            sn.measured.emplace(scene_.measured.file);
+          io(a, *sn.measured);
+        }
+      io(a, x);
+      bool has_vis = vis != nullptr;
+      io(a, has_vis);
+      if (has_vis != scene_.output.vtk)
+        throw CheckpointError("the checkpoint and the scene disagree on Output/vtk");
+      if (vis)
+        io(a, *vis);
+    }
+
+    /// Writes DIR/checkpoint.bin with the state now (a consistent point: between steps,
+    /// outside trials).
+    void write_checkpoint()
+    {
+      history_.flush();
+      CheckpointExtras x;
+      x.next_vtk      = next_vtk_;
+      x.last_vtk_time = last_vtk_time_;
+      x.history_bytes = std::filesystem::file_size(history_file());
+      x.history_rows  = history_.rows_written();
+      Snapshot         sn = snapshot();
+      CheckpointWriter w;
+      std::string      text = scene_.prm_as_run;
+      io(w, text);
+      checkpoint_io(w, sn, x, vis_.get());
+      write_checkpoint_file(options_.output_dir, w.data());
+    }
+
+    /// Parses and checks a whole checkpoint (before anything is written).
+    void parse_checkpoint(const std::string &payload)
+    {
+      CheckpointReader r(payload);
+      std::string      text;
+      io(r, text);
+      if (text != scene_.prm_as_run)
+        throw CheckpointError("the checkpoint in '" + options_.output_dir +
+                              "' was written by another scene (or other --set overrides): resume "
+                              "with the scene and overrides of the run, or with DIR/scene.prm");
+      if (scene_.output.vtk)
+        parsed_vis_ = std::make_unique<viz::RunVisualization>(options_.output_dir, scene_.output.vtk_contacts);
+      checkpoint_io(r, parsed_, parsed_extras_, parsed_vis_.get());
+      if (!r.at_end())
+        throw CheckpointError("the checkpoint holds more than this hotpress reads (written by another build)");
+      if (!std::filesystem::exists(history_file()) ||
+          std::filesystem::file_size(history_file()) < parsed_extras_.history_bytes)
+        throw CheckpointError("'" + history_file() + "' is shorter than at the checkpoint: rows were lost");
+      resumed_ = true;
+    }
+
+    /// After setup: the parsed state replaces the initial one; history.csv loses
+    /// the rows written after the checkpoint and continues from there.
+    void apply_checkpoint()
+    {
+      if (parsed_.dem.particles.size() != dem_->particles().size())
+        throw CheckpointError("the checkpoint holds " + std::to_string(parsed_.dem.particles.size()) +
+                              " particles, the scene's specimen " +
+                              std::to_string(dem_->particles().size()));
+      restore(parsed_);
+      next_vtk_      = parsed_extras_.next_vtk;
+      last_vtk_time_ = parsed_extras_.last_vtk_time;
+      if (parsed_vis_)
+        vis_ = std::move(parsed_vis_);
+      std::filesystem::resize_file(history_file(), parsed_extras_.history_bytes);
+      history_.open(history_file(), /*append=*/true);
+      history_.set_rows_written(parsed_extras_.history_rows);
+      // the tooling model is linear and holds no history: solving the last
+      // loads again restores its fields (for the VTK output)
+      if (tooling_ && s_.exchanges > 0)
+        tooling_->solve(s_.last_loads);
+    }
+
+    /// A checkpoint if one is due or a stop was asked for; true if the run must stop now.
+    bool checkpoint_point()
+    {
+      if (in_trial_)
+        return false;
+      const double every = scene_.output.checkpoint_interval;
+      const bool   due   = every > 0.0 && s_.t >= s_.next_checkpoint;
+      if (!due && !stop_signal)
+        return false;
+      if (every > 0.0)
+        while (s_.next_checkpoint <= s_.t)
+          s_.next_checkpoint += every;
+      write_checkpoint();
+      if (stop_signal)
+        {
+          s_.interrupted = true;
+          return true;
+        }
+      return false;
     }
 
     /// Die radius R0 (1 + bore strain) at time t (MODEL.md 7, 9).
@@ -235,11 +417,15 @@ namespace hotpress::coupling
     void particle_loop()
     {
       const bool coupled = scene_.run.mode == RunMode::coupled;
-      if (coupled)
-        exchange(0.0, /*initial=*/true);
-      write_history_row(); // t = 0
-      vtk_output(true);
-      s_.next_history = scene_.output.history_interval;
+      if (!resumed_)
+        {
+          if (coupled)
+            exchange(0.0, /*initial=*/true);
+          write_history_row(); // t = 0
+          vtk_output(true);
+          s_.next_history    = scene_.output.history_interval;
+          s_.next_checkpoint = scene_.output.checkpoint_interval;
+        }
       while (!done())
         {
           if (!coupled)
@@ -254,13 +440,19 @@ namespace hotpress::coupling
             {
               iterated_interval();
               vtk_output(false); // at interval ends: trials write nothing
+              checkpoint_point();
             }
         }
+      if (s_.interrupted)
+        return; // the checkpoint holds the state; the resumed run writes the rest
       write_history_row(); // the final state
       vtk_output(true);
     }
 
-    bool done() const { return schedule_.stage() == Stage::finished || s_.stopped_early; }
+    bool done() const
+    {
+      return schedule_.stage() == Stage::finished || s_.stopped_early || s_.interrupted;
+    }
 
     /// DEM steps until t_end (or the end of the schedule, or an early stop).
     void advance_until(const double t_end)
@@ -325,6 +517,8 @@ namespace hotpress::coupling
                 s_.next_history += scene_.output.history_interval;
             }
           vtk_output(false);
+          if (checkpoint_point())
+            return;
           if ((options_.stop_after_measurements && measured_ && measured_->complete()) ||
               (stop_time_ > 0.0 && s_.t >= stop_time_))
             {
@@ -347,7 +541,7 @@ namespace hotpress::coupling
       st["relative_density"]    = m.relative_density;
       st["temperature_C"]       = to_C(dem_->temperature());
       st["energy_ratio"]        = m.energy_ratio;
-      s_.stages.push_back(st);
+      s_.stages.push_back(st.dump(0));
       if (before == Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
         s_.warnings.push_back("heating started after Process/max load hold time [min] although the "
                               "packing was not at rest (kinetic/elastic energy " +
@@ -480,15 +674,8 @@ namespace hotpress::coupling
       s_.loads.reset();
     }
 
-    /// What a trial needs to restore: the run state and every stateful piece.
-    struct Snapshot
-    {
-      RunState                 run;
-      dem::DemSystem::State    dem;
-      ProcessSchedule::State   schedule;
-      double                   servo_filter = 0.0;
-      std::optional<MeasuredComparison> measured;
-    };
+    Snapshot parsed_; ///< the state of a checkpoint being resumed
+
     Snapshot snapshot() const
     {
       Snapshot sn;
@@ -550,6 +737,10 @@ namespace hotpress::coupling
               s_.stopped_early = true;
               break;
             }
+          if (stop_signal)
+            throw std::runtime_error("stopped by a signal at t = " + num(s_.t) +
+                                     " s; tooling-only runs write no checkpoints (they take "
+                                     "seconds): run the scene again");
           PowderLoads l;
           l.temperature       = schedule_.temperature(s_.t);
           l.axial_stress      = schedule_.pressure(s_.t);
@@ -753,13 +944,14 @@ namespace hotpress::coupling
           r["simulated_time_s"]              = s_.t;
           r["heating_start_s"]               = schedule_.heating_start();
           r["stopped_early"]                 = s_.stopped_early;
+          r["interrupted"]                   = s_.interrupted;
           r["neighbour_rebuilds"]            = dem_->counters().rebuilds;
           r["bonds_formed"]                  = dem_->counters().bonds_formed;
           r["bonds_broken"]                  = dem_->counters().bonds_broken;
           r["threads"]                       = dem_->threads();
           Json st = Json::array();
           for (const auto &x : s_.stages)
-            st.push_back(x);
+            st.push_back(Json::raw(x));
           r["stages"] = st;
           if (measured_)
             summary_["model_vs_measurement"] = measured_->json();
@@ -811,6 +1003,10 @@ namespace hotpress::coupling
     std::unique_ptr<viz::RunVisualization> vis_; ///< null unless Output/vtk output = true
     double                                 next_vtk_ = 0.0, last_vtk_time_ = -INFINITY;
     bool                                   in_trial_ = false; ///< iterated scheme: no output
+    // resume (hotpress run --resume): the checkpoint, parsed before set-up
+    bool                                   resumed_ = false;
+    CheckpointExtras                       parsed_extras_;
+    std::unique_ptr<viz::RunVisualization> parsed_vis_;
     // fixed after set-up
     double            initial_mass_ = 0.0; ///< [kg] (scaled masses), for the conservation check
     double            stop_time_ = 0.0; ///< [s]; 0: none (Run/stop time, RunOptions::stop_time)

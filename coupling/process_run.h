@@ -29,6 +29,8 @@ namespace hotpress::coupling
     bool        stop_after_measurements = false;
     /// Stop at this simulated time [s] (0: run the whole schedule).
     double      stop_time = 0.0;
+    /// Continue the run in output_dir from its checkpoint.bin (hotpress run --resume).
+    bool        resume = false;
   };
 
   /// What a run returns to its caller (the same is in summary.json).
@@ -39,6 +41,7 @@ namespace hotpress::coupling
     std::vector<MeasuredComparison::Point> measured;
     double rms_error = NAN; ///< of model - measured (NaN if no data)
     std::vector<std::string> warnings; ///< what the run did not do as asked (also in summary.json)
+    bool interrupted = false; ///< stopped by SIGINT/SIGTERM after writing a checkpoint
   };
 
   /// Runs @p scene, writing into options.output_dir (which must be prepared).

@@ -44,6 +44,8 @@ namespace hotpress::coupling
     std::size_t rows() const { return rows_ + buffer_.size(); }
     /// Rows written to the file.
     std::size_t rows_written() const { return rows_; }
+    /// After a resume: the rows the file already holds.
+    void set_rows_written(const std::size_t n) { rows_ = n; }
 
   private:
     std::vector<std::string> names_;

@@ -292,9 +292,9 @@ namespace hotpress::coupling
 
     Scene scene;
     scene.file      = filename;
-    scene.directory = std::filesystem::path(filename).parent_path().string();
-    if (scene.directory.empty())
-      scene.directory = ".";
+    // absolute, so that the resolved paths in scene.prm (the scene as run) hold from
+    // any directory, in particular from the run directory (hotpress run --resume DIR)
+    scene.directory = std::filesystem::absolute(filename).parent_path().lexically_normal().string();
     try
       {
         scene.run.parse(prm);

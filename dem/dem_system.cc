@@ -595,30 +595,20 @@ namespace hotpress::dem
 
   // The evolving members and the State fields, in the same order: one list
   // each, so that saving and restoring cannot drift apart.
+  // The evolving members, in the order of State::tie(): saving and restoring
+  // (and checkpoints, through State::tie) use one list each side.
   auto DemSystem::state_members()
   {
     return std::tie(particles_, pairs_, wall_, incidence_start_, incidence_, wall_slot_,
                     reactions_, counters_, walls_, walls_ref_, x_ref_, y_ref_, z_ref_, scale_ref_,
                     max_disp2_, must_rebuild_, time_, gravity_, modulus_scale_,
-                    parameters_.integration.background_damping_time);
+                    parameters_.integration.background_damping_time, temperature_);
   }
-  namespace
-  {
-    template <class S>
-    auto state_fields(S &s)
-    {
-      return std::tie(s.particles, s.pairs, s.wall, s.incidence_start, s.incidence, s.wall_slot,
-                      s.reactions, s.counters, s.walls, s.walls_ref, s.x_ref, s.y_ref, s.z_ref,
-                      s.scale_ref, s.max_disp2, s.must_rebuild, s.time, s.gravity,
-                      s.modulus_scale, s.background_damping_time);
-    }
-  } // namespace
 
   DemSystem::State DemSystem::save_state() const
   {
     State s;
-    state_fields(s) = const_cast<DemSystem *>(this)->state_members(); // copies only
-    s.temperature   = temperature_;
+    s.tie() = const_cast<DemSystem *>(this)->state_members(); // copies only
     return s;
   }
 
@@ -628,12 +618,13 @@ namespace hotpress::dem
       throw std::invalid_argument("DemSystem::restore_state: the state has " +
                                   std::to_string(s.particles.size()) + " particles, the system " +
                                   std::to_string(particles_.size()));
-    state_members() = state_fields(s);
+    state_members() = const_cast<State &>(s).tie(); // copies only
     // the temperature-dependent constants follow from the temperature; the
     // radii are recomputed from r0 by the same formula, so they are bitwise
     // those that were saved
-    temperature_ = -1.0;
-    set_temperature(s.temperature);
+    const double T = temperature_;
+    temperature_   = -1.0;
+    set_temperature(T);
   }
 
   double DemSystem::max_speed() const

@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 namespace hotpress::dem
@@ -53,6 +54,12 @@ namespace hotpress::dem
     std::vector<double> li, lj;     ///< lever arms [m]
     std::vector<double> fn;         ///< net normal force, compressive + [N]
     std::size_t size() const { return i.size(); }
+    /// Every member, for checkpoints (coupling/checkpoint.h).
+    auto tie()
+    {
+      return std::tie(i, j, sqrt_R0, m_star, sx, sy, sz, flags, maxwell, fx, fy, fz, cx, cy, cz, li,
+                      lj, fn);
+    }
   };
 
   /// Candidate particles of one wall and their contact history.
@@ -64,6 +71,8 @@ namespace hotpress::dem
     std::vector<double>        fx, fy, fz, tx, ty, tz; ///< force/torque on the particle
     std::vector<double>        fn, kn, ft_axial;       ///< for the reactions
     std::size_t size() const { return p.size(); }
+    /// Every member, for checkpoints (coupling/checkpoint.h).
+    auto tie() { return std::tie(p, sx, sy, sz, touching, fx, fy, fz, tx, ty, tz, fn, kn, ft_axial); }
   };
 
   /// Counters of what the engine did (for progress, summaries and benchmarks).
@@ -159,6 +168,14 @@ namespace hotpress::dem
       bool   must_rebuild = true;
       double temperature = 0.0, time = 0.0, gravity = 0.0, modulus_scale = 1.0;
       double background_damping_time = 0.0;
+      /// Every member (save/restore and checkpoints use this one list).
+      auto tie()
+      {
+        return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
+                        counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
+                        must_rebuild, time, gravity, modulus_scale, background_damping_time,
+                        temperature);
+      }
     };
     State save_state() const;
     void  restore_state(const State &s);

@@ -6,6 +6,7 @@
 // mass-scaled inverse masses (MODEL.md 6).
 
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace hotpress::dem
@@ -23,6 +24,12 @@ namespace hotpress::dem
     std::vector<double> inv_mass;   ///< 1/(beta m) [1/kg]
     std::vector<double> inv_inertia;///< 1/(beta (2/5) m r0^2) [1/(kg m^2)]
     std::vector<std::uint32_t> id;  ///< index in the specimen file
+    /// Every member, for checkpoints (coupling/checkpoint.h).
+    auto tie()
+    {
+      return std::tie(x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, r0, r, mass, inv_mass,
+                      inv_inertia, id);
+    }
 
     std::size_t size() const { return x.size(); }
 

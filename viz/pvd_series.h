@@ -12,6 +12,7 @@
 // index is a complete document that lists only files already written.
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace hotpress::viz
@@ -23,11 +24,13 @@ namespace hotpress::viz
     {
       std::string name; ///< block name ("tooling", "particles", ...)
       std::string file; ///< the data file (absolute, or relative to the working directory)
+      auto        tie() { return std::tie(name, file); }
     };
     struct Step
     {
       double            time_s;
       std::vector<Part> parts; ///< files relative to the .pvd's directory
+      auto              tie() { return std::tie(time_s, parts); }
     };
 
     /// The series @p pvd_file (nothing is written until write()).
@@ -45,6 +48,9 @@ namespace hotpress::viz
     const std::vector<Step> &steps() const { return steps_; }
     /// The part index of a block name (stable: order of first appearance).
     int part_index(const std::string &name) const;
+
+    /// Every member, for checkpoints (coupling/checkpoint.h).
+    auto tie() { return std::tie(file_, steps_, part_names_); }
 
   private:
     std::string              file_;

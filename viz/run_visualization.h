@@ -22,6 +22,7 @@
 #include "viz/pvd_series.h"
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace hotpress::viz
@@ -57,6 +58,9 @@ namespace hotpress::viz
     const PvdSeries                &run_series() const { return run_; }
     const PvdSeries                &dem_series() const { return dem_series_; }
     unsigned                        snapshots() const { return count_; }
+
+    /// The series state, for checkpoints (coupling/checkpoint.h).
+    auto tie() { return std::tie(run_, dem_series_, files_, count_); }
 
   private:
     std::string index_text(unsigned k) const;

@@ -6,3 +6,11 @@ hotpress_add_gtest(test_cli
   LIBS hotpress_common
   LABELS cli)
 add_dependencies(test_cli hotpress)
+
+# Checkpoints through the command: SIGKILL and resume equals an uninterrupted
+# run, SIGINT/SIGTERM stop cleanly, bad checkpoints are refused.
+hotpress_add_gtest(test_checkpoint
+  SOURCES test_checkpoint.cc
+  LIBS hotpress_common
+  LABELS cli)
+add_dependencies(test_checkpoint hotpress)
