@@ -244,8 +244,14 @@ namespace hotpress::coupling
           return;
         }
       dem::GeneratorReport report;
-      const dem::Specimen  specimen = make_specimen(scene_, options_.quiet, &report);
-      if (scene_.specimen.source == SpecimenSource::generate)
+      // a resumed run takes the specimen it generated before (the particles
+      // themselves come from the checkpoint) instead of generating it again
+      const std::string generated = options_.output_dir + "/specimen.csv";
+      const bool        reuse     = resumed_ && scene_.specimen.source == SpecimenSource::generate &&
+                         std::filesystem::exists(generated);
+      const dem::Specimen specimen =
+        reuse ? dem::read_specimen(generated) : make_specimen(scene_, options_.quiet, &report);
+      if (scene_.specimen.source == SpecimenSource::generate && !reuse)
         {
           dem::write_specimen(options_.output_dir + "/specimen.csv", specimen);
           summary_["generation"]["poured_relative_density"] = report.poured_relative_density;
