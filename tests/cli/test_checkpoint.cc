@@ -7,6 +7,7 @@
 
 #include "cli_test_utils.h"
 #include "common/csv.h"
+#include "tests/history_compare.h"
 
 #include <gtest/gtest.h>
 
@@ -75,21 +76,10 @@ namespace
     return false;
   }
 
-  /// Every column but the wall clock equal as text, row by row.
   void expect_same_history(const std::string &a_dir, const std::string &b_dir)
   {
-    const auto a = hotpress::read_csv(a_dir + "/history.csv");
-    const auto b = hotpress::read_csv(b_dir + "/history.csv");
-    ASSERT_EQ(a.header, b.header);
-    ASSERT_EQ(a.rows.size(), b.rows.size()) << "no lost or repeated rows";
-    const std::size_t wall = a.column("wall_time_s");
-    for (std::size_t r = 0; r < a.rows.size(); ++r)
-      for (std::size_t c = 0; c < a.header.size(); ++c)
-        {
-          if (c == wall)
-            continue;
-          ASSERT_EQ(a.rows[r][c], b.rows[r][c]) << a.header[c] << ", row " << r;
-        }
+    hotpress::testing::expect_same_history(hotpress::read_csv(a_dir + "/history.csv"),
+                                           hotpress::read_csv(b_dir + "/history.csv"));
   }
 
   std::string read_file(const std::string &f)

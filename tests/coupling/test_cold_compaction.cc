@@ -4,6 +4,7 @@
 // bottom punch carries less than the top (wall friction); unloading returns
 // the punch stress to zero.
 #include "scene_run_utils.h"
+#include "tests/history_compare.h"
 
 #include <gtest/gtest.h>
 
@@ -56,15 +57,5 @@ TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
     return hotpress::testing::run_input("cold_compaction.prm", {"Run/threads=2", "Run/stop time [min]=4"}, name)
       .history();
   };
-  const CsvTable a = run_once("determinism_a"), b = run_once("determinism_b");
-  ASSERT_EQ(a.header, b.header);
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  const std::size_t wall = a.column("wall_time_s");
-  for (std::size_t r = 0; r < a.rows.size(); ++r)
-    for (std::size_t c = 0; c < a.header.size(); ++c)
-      {
-        if (c == wall)
-          continue;
-        ASSERT_EQ(a.rows[r][c], b.rows[r][c]) << a.header[c] << ", row " << r;
-      }
+  hotpress::testing::expect_same_history(run_once("determinism_a"), run_once("determinism_b"));
 }
