@@ -230,7 +230,7 @@ namespace hotpress::coupling
     {
       if (scene_.output.vtk)
         vis_ = std::make_unique<viz::RunVisualization>(options_.output_dir,
-                                                       scene_.output.vtk_contacts);
+                                                       scene_.output.vtk_contacts, vtk_fields());
       if (scene_.needs_tooling())
         {
           tooling_ = std::make_unique<Tooling>(scene_.tooling);
@@ -292,6 +292,12 @@ namespace hotpress::coupling
 
     std::string history_file() const { return options_.output_dir + "/history.csv"; }
 
+    viz::ParticleOutput vtk_fields() const
+    {
+      const auto &o = scene_.output;
+      return {o.vtk_velocity, o.vtk_force, o.vtk_stress, o.vtk_particle_contacts, o.vtk_neck_ratio};
+    }
+
     // ------------------------------------------------------------ checkpoints
     /// The payload in both directions (coupling/checkpoint.h): one list.
     template <class A>
@@ -349,7 +355,8 @@ namespace hotpress::coupling
                               "' was written by another scene (or other --set overrides): resume "
                               "with the scene and overrides of the run, or with DIR/scene.prm");
       if (scene_.output.vtk)
-        parsed_vis_ = std::make_unique<viz::RunVisualization>(options_.output_dir, scene_.output.vtk_contacts);
+        parsed_vis_ = std::make_unique<viz::RunVisualization>(options_.output_dir,
+                                                              scene_.output.vtk_contacts, vtk_fields());
       checkpoint_io(r, parsed_, parsed_extras_, parsed_vis_.get());
       if (!r.at_end())
         throw CheckpointError("the checkpoint holds more than this hotpress reads (written by another build)");

@@ -162,6 +162,8 @@ namespace hotpress::coupling
     bool   vtk                 = false;
     double vtk_interval        = 600.0; ///< [s]
     bool   vtk_contacts        = true;
+    bool   vtk_velocity = true, vtk_force = true, vtk_stress = true; ///< particle arrays written
+    bool   vtk_particle_contacts = true, vtk_neck_ratio = true;
     bool   plots               = true;
     double progress_interval   = 5.0;   ///< wall-clock [s] between progress lines
     double checkpoint_interval = 0.0;   ///< simulated [s]; 0: off

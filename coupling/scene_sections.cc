@@ -6,6 +6,8 @@
 #include "common/units.h"
 #include "coupling/scene.h"
 
+#include <sstream>
+
 #include <filesystem>
 
 namespace hotpress::coupling
@@ -335,6 +337,11 @@ namespace hotpress::coupling
     prm.declare_entry("vtk", "false", Bool(), "Write the ParaView time series (particles, contacts, tooling).");
     prm.declare_entry("vtk interval [min]", "10", P::positive(1e6, "min"), "Simulated time between VTK snapshots.");
     prm.declare_entry("vtk contacts", "true", Bool(), "Include the contact network in the VTK output.");
+    prm.declare_entry("vtk particle fields", "velocity, force, stress, contacts, neck ratio",
+                      dealii::Patterns::MultipleSelection("velocity|force|stress|contacts|neck ratio"),
+                      "Particle arrays in the VTK output besides id and radius (comma-separated; a field\n"
+                      "left out is neither computed nor written): velocity [m/s], force [N], stress\n"
+                      "(tensor and mean, Pa), contacts (coordination, wall and bonded contacts), neck ratio.");
     prm.declare_entry("plots", "true", Bool(), "Write PNG plots at the end of the run (needs gnuplot).");
     prm.declare_entry("progress interval [s]", "5", P::positive(1e6, "s"),
                       "Wall-clock time between progress lines.");
@@ -350,6 +357,21 @@ namespace hotpress::coupling
     vtk                 = s.flag("vtk");
     vtk_interval        = units::minutes(s.number("vtk interval [min]"));
     vtk_contacts        = s.flag("vtk contacts");
+    {
+      const std::string f = s.text("vtk particle fields");
+      auto has = [&f](const std::string &name) {
+        std::stringstream in(f);
+        for (std::string item; std::getline(in, item, ',');)
+          {
+            const auto b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
+            if (b != std::string::npos && item.substr(b, e - b + 1) == name)
+              return true;
+          }
+        return false;
+      };
+      vtk_velocity = has("velocity"), vtk_force = has("force"), vtk_stress = has("stress");
+      vtk_particle_contacts = has("contacts"), vtk_neck_ratio = has("neck ratio");
+    }
     plots               = s.flag("plots");
     progress_interval   = s.number("progress interval [s]");
     checkpoint_interval = units::minutes(s.number("checkpoint interval [min]"));

@@ -52,12 +52,14 @@ namespace hotpress::viz
     return net;
   }
 
-  ParticleFields particle_fields(const dem::DemSystem &system, const ContactNetwork &contacts)
+  ParticleFields particle_fields(const dem::DemSystem &system, const ContactNetwork &contacts,
+                                 const bool with_stress)
   {
     const dem::ParticleStore &P = system.particles();
     const std::size_t         n = P.size();
     ParticleFields            f;
-    f.stress.assign(n, SymmetricTensor{});
+    if (with_stress)
+      f.stress.assign(n, SymmetricTensor{});
     f.coordination.assign(n, 0);
     f.bonded.assign(n, 0);
     f.neck_ratio.assign(n, 0.0);
@@ -77,7 +79,7 @@ namespace hotpress::viz
             f.neck_ratio[j] += contacts.neck_ratio[c];
           }
         const double Fn = contacts.normal_force[c];
-        if (!(d > 0.0) || Fn == 0.0)
+        if (!with_stress || !(d > 0.0) || Fn == 0.0)
           continue;
         const double nx = dx / d, ny = dy / d, nz = dz / d;
         const double ri = P.r[i], rj = P.r[j];
@@ -115,6 +117,8 @@ namespace hotpress::viz
             else
               delta = P.z[p] + P.r[p] - W.z_top, nz = 1.0;
             ++f.wall_contacts[p];
+            if (!with_stress)
+              continue;
             // lever arm r - delta (the wall may have moved on by a step since the forces)
             add_dyad(f.stress[p], (P.r[p] - std::max(delta, 0.0)) * Fn, nx, ny, nz);
           }
@@ -123,8 +127,9 @@ namespace hotpress::viz
     for (std::size_t p = 0; p < n; ++p)
       {
         const double V = 4.0 / 3.0 * M_PI * P.r[p] * P.r[p] * P.r[p];
-        for (double &v : f.stress[p])
-          v /= V;
+        if (with_stress)
+          for (double &v : f.stress[p])
+            v /= V;
         if (f.bonded[p] > 0)
           f.neck_ratio[p] /= double(f.bonded[p]);
       }

@@ -62,6 +62,8 @@ namespace hotpress::viz
   /// The contacts of @p system (definition above).
   ContactNetwork contact_network(const dem::DemSystem &system);
 
-  /// Per-particle fields from the contact network of @p system and its wall contacts.
-  ParticleFields particle_fields(const dem::DemSystem &system, const ContactNetwork &contacts);
+  /// Per-particle fields from the contact network of @p system and its wall
+  /// contacts. Without @p with_stress the stress is not computed (left empty).
+  ParticleFields particle_fields(const dem::DemSystem &system, const ContactNetwork &contacts,
+                                 bool with_stress = true);
 } // namespace hotpress::viz

@@ -97,7 +97,7 @@ namespace hotpress::viz
 
   void write_particles_vtp(const std::string &file, const dem::DemSystem &system,
                            const ParticleFields &fields, const DisplayFrame &frame,
-                           const double time_s)
+                           const double time_s, const ParticleOutput &output)
   {
     const dem::ParticleStore &P = system.particles();
     const auto                n = static_cast<vtkIdType>(P.size());
@@ -113,40 +113,63 @@ namespace hotpress::viz
       verts->InsertNextCell(1, &p);
     poly->SetVerts(verts);
 
-    auto velocity = double_array("velocity", 3, n);
-    auto force    = double_array("force", 3, n);
-    auto stress   = double_array("stress", 6, n);
-    const char *components[6] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"}; // ParaView's order
-    for (int c = 0; c < 6; ++c)
-      stress->SetComponentName(c, components[c]);
-    auto mean_stress  = double_array("mean_stress", 1, n);
-    auto coordination = int_array("coordination", n);
-    auto wall         = int_array("wall_contacts", n);
-    auto bonded       = int_array("bonded_contacts", n);
-    auto neck_ratio   = double_array("neck_ratio", 1, n);
-    for (vtkIdType p = 0; p < n; ++p)
-      {
-        velocity->SetTuple(p, frame.rotate(P.vx[p], P.vy[p], P.vz[p]).data());
-        force->SetTuple(p, frame.rotate(P.fx[p], P.fy[p], P.fz[p]).data());
-        const SymmetricTensor s = frame.rotate(fields.stress[p]);
-        stress->SetTuple(p, s.data());
-        mean_stress->SetValue(p, (s[0] + s[1] + s[2]) / 3.0);
-        coordination->SetValue(p, static_cast<int>(fields.coordination[p]));
-        wall->SetValue(p, static_cast<int>(fields.wall_contacts[p]));
-        bonded->SetValue(p, static_cast<int>(fields.bonded[p]));
-        neck_ratio->SetValue(p, fields.neck_ratio[p]);
-      }
     vtkPointData *pd = poly->GetPointData();
-    pd->AddArray(velocity);
-    pd->AddArray(force);
-    pd->AddArray(stress);
-    pd->AddArray(mean_stress);
-    pd->AddArray(coordination);
-    pd->AddArray(wall);
-    pd->AddArray(bonded);
-    pd->AddArray(neck_ratio);
-    pd->SetActiveScalars("neck_ratio");
-    pd->SetActiveVectors("velocity");
+    if (output.velocity)
+      {
+        auto velocity = double_array("velocity", 3, n);
+        for (vtkIdType p = 0; p < n; ++p)
+          velocity->SetTuple(p, frame.rotate(P.vx[p], P.vy[p], P.vz[p]).data());
+        pd->AddArray(velocity);
+        pd->SetActiveVectors("velocity");
+      }
+    if (output.force)
+      {
+        auto force = double_array("force", 3, n);
+        for (vtkIdType p = 0; p < n; ++p)
+          force->SetTuple(p, frame.rotate(P.fx[p], P.fy[p], P.fz[p]).data());
+        pd->AddArray(force);
+      }
+    if (output.stress)
+      {
+        if (fields.stress.size() != P.size())
+          throw std::invalid_argument("viz::write_particles_vtp: stress asked for but not computed");
+        auto        stress        = double_array("stress", 6, n);
+        const char *components[6] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"}; // ParaView's order
+        for (int c = 0; c < 6; ++c)
+          stress->SetComponentName(c, components[c]);
+        auto mean_stress = double_array("mean_stress", 1, n);
+        for (vtkIdType p = 0; p < n; ++p)
+          {
+            const SymmetricTensor s = frame.rotate(fields.stress[p]);
+            stress->SetTuple(p, s.data());
+            mean_stress->SetValue(p, (s[0] + s[1] + s[2]) / 3.0);
+          }
+        pd->AddArray(stress);
+        pd->AddArray(mean_stress);
+      }
+    if (output.contacts)
+      {
+        auto coordination = int_array("coordination", n);
+        auto wall         = int_array("wall_contacts", n);
+        auto bonded       = int_array("bonded_contacts", n);
+        for (vtkIdType p = 0; p < n; ++p)
+          {
+            coordination->SetValue(p, static_cast<int>(fields.coordination[p]));
+            wall->SetValue(p, static_cast<int>(fields.wall_contacts[p]));
+            bonded->SetValue(p, static_cast<int>(fields.bonded[p]));
+          }
+        pd->AddArray(coordination);
+        pd->AddArray(wall);
+        pd->AddArray(bonded);
+      }
+    if (output.neck_ratio)
+      {
+        auto neck_ratio = double_array("neck_ratio", 1, n);
+        for (vtkIdType p = 0; p < n; ++p)
+          neck_ratio->SetValue(p, fields.neck_ratio[p]);
+        pd->AddArray(neck_ratio);
+        pd->SetActiveScalars("neck_ratio");
+      }
     set_field_data(poly, frame, time_s);
     write(poly, file);
   }

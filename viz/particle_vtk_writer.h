@@ -30,11 +30,21 @@
 
 namespace hotpress::viz
 {
+  /// Which particle arrays are written (id, radius and display radius always).
+  struct ParticleOutput
+  {
+    bool velocity   = true; ///< velocity [m/s]
+    bool force      = true; ///< force [N]
+    bool stress     = true; ///< stress tensor and mean stress [Pa] (not computed when off)
+    bool contacts   = true; ///< coordination, wall and bonded contacts
+    bool neck_ratio = true; ///< mean neck ratio a/rbar
+  };
+
   /// Writes @p file (throws std::runtime_error if VTK cannot write it). The
   /// file appears complete or not at all (written aside, then renamed).
   void write_particles_vtp(const std::string &file, const dem::DemSystem &system,
                            const ParticleFields &fields, const DisplayFrame &frame,
-                           double time_s);
+                           double time_s, const ParticleOutput &output = {});
 
   /// Writes @p file (throws std::runtime_error if VTK cannot write it).
   void write_contacts_vtp(const std::string &file, const dem::DemSystem &system,

@@ -13,8 +13,9 @@ namespace hotpress::viz
 {
   namespace fs = std::filesystem;
 
-  RunVisualization::RunVisualization(const std::string &run_dir, const bool contacts)
-    : dir_((fs::path(run_dir) / "vtk").lexically_normal().string()), contacts_(contacts),
+  RunVisualization::RunVisualization(const std::string &run_dir, const bool contacts,
+                                     const ParticleOutput &fields)
+    : dir_((fs::path(run_dir) / "vtk").lexically_normal().string()), contacts_(contacts), fields_(fields),
       run_((fs::path(dir_) / "run.pvd").string()), dem_series_((fs::path(dir_) / "dem.pvd").string())
   {
     std::error_code ec;
@@ -86,10 +87,10 @@ namespace hotpress::viz
     if (dem)
       {
         const ContactNetwork net    = contact_network(*dem);
-        const ParticleFields fields = particle_fields(*dem, net);
+        const ParticleFields fields = particle_fields(*dem, net, fields_.stress);
         // the DEM frame, true coordinates
         const DisplayFrame identity = DisplayFrame::identity();
-        write_particles_vtp(path("particles"), *dem, fields, identity, time_s);
+        write_particles_vtp(path("particles"), *dem, fields, identity, time_s, fields_);
         remember(path("particles"));
         in_dem.push_back({"particles", path("particles")});
         if (contacts_)
@@ -102,7 +103,7 @@ namespace hotpress::viz
         if (bore_radius_m > 0.0 && compact_height_m > 0.0)
           {
             const DisplayFrame frame = die_frame(*dem, compact_bottom_m, bore_radius_m, compact_height_m);
-            write_particles_vtp(path("particles_die"), *dem, fields, frame, time_s);
+            write_particles_vtp(path("particles_die"), *dem, fields, frame, time_s, fields_);
             remember(path("particles_die"));
             in_die.push_back({"particles", path("particles_die")});
             if (contacts_)

@@ -19,6 +19,7 @@
 // snapshot() called; construction only creates the directory.
 
 #include "dem/dem_system.h"
+#include "viz/particle_vtk_writer.h"
 #include "viz/pvd_series.h"
 
 #include <string>
@@ -32,7 +33,7 @@ namespace hotpress::viz
   public:
     /// Output into @p run_dir/vtk (created). @p contacts: also write the
     /// contact network. Throws std::runtime_error if the directory cannot be made.
-    RunVisualization(const std::string &run_dir, bool contacts);
+    RunVisualization(const std::string &run_dir, bool contacts, const ParticleOutput &fields = {});
 
     /// One snapshot at @p time_s [s] (non-decreasing; a time equal to the
     /// last one replaces that snapshot in the series and deletes its particle
@@ -69,6 +70,7 @@ namespace hotpress::viz
 
     std::string              dir_;
     bool                     contacts_;
+    ParticleOutput           fields_;
     PvdSeries                run_, dem_series_;
     std::vector<std::string> files_;
     unsigned                 count_ = 0; ///< snapshot() calls that wrote files

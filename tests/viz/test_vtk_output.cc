@@ -338,3 +338,28 @@ TEST(VtkOutput, RunVisualizationWithoutDieFrameOrParticles)
   EXPECT_EQ(e[0].name, "tooling");
   EXPECT_FALSE(fs::exists(tool + "/vtk/dem.pvd"));
 }
+
+TEST(VtkOutput, OnlyTheChosenParticleFieldsAreComputedAndWritten)
+{
+  const auto sys = viz::testing::small_pressed_system(1400.0, 10);
+  const auto net = viz::contact_network(*sys);
+  const auto f   = viz::particle_fields(*sys, net, /*with_stress=*/false);
+  EXPECT_TRUE(f.stress.empty()) << "the stress is not computed when it is not written";
+  viz::ParticleOutput out;
+  out.velocity = out.stress = out.contacts = false; // force and neck ratio only
+  const auto        dir  = viz::testing::scratch_dir("particles_fields");
+  const std::string file = dir + "/p.vtp";
+  viz::write_particles_vtp(file, *sys, f, viz::DisplayFrame::identity(), 1.0, out);
+  const auto      poly = read_vtp(file);
+  const vtkIdType n    = static_cast<vtkIdType>(sys->particles().size());
+  vtkPointData   *pd   = poly->GetPointData();
+  expect_array(pd, "radius", 1, n);
+  expect_array(pd, "force", 3, n);
+  expect_array(pd, "neck_ratio", 1, n);
+  for (const char *absent : {"velocity", "stress", "mean_stress", "coordination", "bonded_contacts"})
+    EXPECT_EQ(pd->GetArray(absent), nullptr) << absent;
+  // asking for the stress without computing it is an error, not garbage
+  out.stress = true;
+  EXPECT_THROW(viz::write_particles_vtp(file, *sys, f, viz::DisplayFrame::identity(), 1.0, out),
+               std::invalid_argument);
+}
