@@ -4,6 +4,7 @@
 add_library(hotpress_common
   piecewise_linear.cc
   csv.cc
+  text.cc
   json_writer.cc
 )
 target_include_directories(hotpress_common PUBLIC ${PROJECT_SOURCE_DIR})

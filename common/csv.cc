@@ -1,32 +1,19 @@
 #include "common/csv.h"
+#include "common/text.h"
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 
 namespace hotpress
 {
   namespace
   {
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t\r\n");
-      if (b == std::string::npos)
-        return "";
-      const auto e = s.find_last_not_of(" \t\r\n");
-      return s.substr(b, e - b + 1);
-    }
-
-    std::vector<std::string> split(const std::string &line)
+    std::vector<std::string> split_fields(const std::string &line)
     {
       std::vector<std::string> out;
-      std::string              field;
-      std::istringstream       in(line);
-      while (std::getline(in, field, ','))
-        out.push_back(trim(field));
-      if (!line.empty() && line.back() == ',')
-        out.emplace_back();
+      for (const auto &f : split(line, ','))
+        out.push_back(trim(f));
       return out;
     }
   } // namespace
@@ -92,7 +79,7 @@ namespace hotpress
               t.comments.push_back(trim(s.substr(1)));
             continue;
           }
-        auto fields = split(s);
+        auto fields = split_fields(s);
         if (t.header.empty())
           t.header = std::move(fields);
         else

@@ -1,4 +1,5 @@
 #include "common/parameters.h"
+#include "common/text.h"
 
 #include <cmath>
 #include <sstream>
@@ -8,18 +9,9 @@ namespace hotpress::parameters
 {
   namespace
   {
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t");
-      if (b == std::string::npos)
-        return "";
-      const auto e = s.find_last_not_of(" \t");
-      return s.substr(b, e - b + 1);
-    }
-
     bool to_double(const std::string &text, double &v)
     {
-      const std::string t = trim(text);
+      const std::string t = trim(text, " \t");
       if (t.empty())
         return false;
       char *end = nullptr;
@@ -152,7 +144,7 @@ namespace hotpress::parameters
 
   bool KeywordOrNumber::match(const std::string &s) const
   {
-    return trim(s) == keyword_ || number_.match(s);
+    return trim(s, " \t") == keyword_ || number_.match(s);
   }
 
   std::string KeywordOrNumber::description(const OutputStyle style) const
@@ -173,7 +165,7 @@ namespace hotpress::parameters
 
   std::optional<double> get_keyword_or_number(const std::string &text, const std::string &keyword)
   {
-    const std::string s = trim(text);
+    const std::string s = trim(text, " \t");
     if (s == keyword)
       return std::nullopt;
     return std::stod(s);

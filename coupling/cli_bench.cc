@@ -12,6 +12,7 @@
 // reported, as the peer harness does: these machines are noisy.
 
 #include "common/csv.h"
+#include "common/text.h"
 #include "common/units.h"
 #include "coupling/cli.h"
 #include "coupling/scene.h"
@@ -25,7 +26,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,14 +34,13 @@ namespace hotpress::coupling
 {
   namespace
   {
-    std::vector<std::string> split_list(const std::string &s)
+    /// The comma-separated values as given (no trimming: "--threads 1,2").
+    std::vector<std::string> nonempty_fields(const std::string &s)
     {
       std::vector<std::string> out;
-      std::stringstream        in(s);
-      std::string              item;
-      while (std::getline(in, item, ','))
-        if (!item.empty())
-          out.push_back(item);
+      for (const auto &f : split(s, ','))
+        if (!f.empty())
+          out.push_back(f);
       return out;
     }
 
@@ -92,12 +91,12 @@ namespace hotpress::coupling
     if (!scene.needs_particles())
       throw std::invalid_argument(scene.file + ": 'hotpress bench' needs a scene with particles");
 
-    std::vector<std::string> files = split_list(o.get("specimens"));
+    std::vector<std::string> files = nonempty_fields(o.get("specimens"));
     const bool               defaults = files.empty();
     if (defaults)
       files = {scene.specimen.file, "inputs/specimens/large.csv"};
     std::vector<int> threads;
-    for (const auto &t : split_list(o.get("threads", "1,2")))
+    for (const auto &t : nonempty_fields(o.get("threads", "1,2")))
       threads.push_back(int(parse_count("threads", t, 1, 256)));
     const unsigned repeats = parse_count("repeats", o.get("repeats", "3"), 1, 100);
     // default: ~2e7 particle-steps per repeat (a second or two per case)

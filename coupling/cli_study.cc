@@ -16,6 +16,7 @@
 // and DIR/plots/error_vs_wall_time.png (viz/run_plots.h).
 
 #include "common/csv.h"
+#include "common/text.h"
 #include "coupling/cli.h"
 #include "coupling/process_run.h"
 #include "coupling/run_output.h"
@@ -28,7 +29,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,15 +52,8 @@ namespace hotpress::coupling
         throw std::invalid_argument("--vary '" + text +
                                     "': expected \"Subsection/entry=value1,value2,...\"");
       Vary v;
-      v.entry = text.substr(0, eq);
-      std::stringstream in(text.substr(eq + 1));
-      std::string       item;
-      while (std::getline(in, item, ','))
-        {
-          const auto b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
-          if (b != std::string::npos)
-            v.values.push_back(item.substr(b, e - b + 1));
-        }
+      v.entry  = text.substr(0, eq);
+      v.values = split_list(text.substr(eq + 1));
       if (v.values.size() < 2)
         throw std::invalid_argument("--vary '" + text + "': a study needs at least two values");
       return v;

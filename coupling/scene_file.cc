@@ -4,6 +4,7 @@
 // validation, conversion to SI, and checks across subsections.
 
 #include "common/csv.h"
+#include "common/text.h"
 #include "coupling/scene.h"
 
 #include <deal.II/base/exceptions.h>
@@ -19,15 +20,6 @@ namespace hotpress::coupling
 {
   namespace
   {
-    std::string trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t\r\n");
-      if (b == std::string::npos)
-        return "";
-      const auto e = s.find_last_not_of(" \t\r\n");
-      return s.substr(b, e - b + 1);
-    }
-
     std::string join(const std::vector<std::string> &v, const std::string &sep)
     {
       std::string s;

@@ -4,9 +4,10 @@
 
 #include "common/parameters.h"
 #include "common/units.h"
+#include "common/text.h"
 #include "coupling/scene.h"
 
-#include <sstream>
+#include <algorithm>
 
 #include <filesystem>
 
@@ -359,15 +360,9 @@ namespace hotpress::coupling
     vtk_contacts        = s.flag("vtk contacts");
     {
       const std::string f = s.text("vtk particle fields");
-      auto has = [&f](const std::string &name) {
-        std::stringstream in(f);
-        for (std::string item; std::getline(in, item, ',');)
-          {
-            const auto b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
-            if (b != std::string::npos && item.substr(b, e - b + 1) == name)
-              return true;
-          }
-        return false;
+      const std::vector<std::string> chosen = split_list(f);
+      auto has = [&chosen](const std::string &name) {
+        return std::find(chosen.begin(), chosen.end(), name) != chosen.end();
       };
       vtk_velocity = has("velocity"), vtk_force = has("force"), vtk_stress = has("stress");
       vtk_particle_contacts = has("contacts"), vtk_neck_ratio = has("neck ratio");
