@@ -221,40 +221,6 @@ namespace hotpress::viz
       return p;
     }
 
-    PlotScript shrinkage_plot(const std::string &run_name, const CsvHeader &h)
-    {
-      PlotScript p{"shrinkage", "", ""};
-      const std::vector<Curve> curves = {
-        {"phi_x", line_curve(time_x, "phi_x", "phi_x = R_x/R_x0", "")},
-        {"phi_y", line_curve(time_x, "phi_y", "phi_y = R_y/R_y0", "")},
-        {"phi_z", line_curve(time_x, "phi_z", "phi_z = H/H0", "")},
-        {"phi_V", line_curve(time_x, "phi_V", "phi_V = V/V0", "lw 2")}};
-      const std::string cmd = plot_command(curves, h);
-      if (cmd.empty())
-        return p.skip_reason = "no phi_x, phi_y, phi_z or phi_V column", p;
-      p.script = preamble(p.name, run_name + ": shrinkage", "../history.csv",
-                          "shrinkages phi against time") +
-                 "set xlabel 'time [min]'\nset ylabel 'shrinkage (current/initial)'\n" + cmd + "\n";
-      return p;
-    }
-
-    PlotScript stress_plot(const std::string &run_name, const CsvHeader &h)
-    {
-      PlotScript p{"stresses", "", ""};
-      const std::string cmd = plot_command(
-        {{"punch_stress_MPa", line_curve(time_x, "punch_stress_MPa", "punch stress", "lw 2")},
-         {"die_radial_stress_MPa", line_curve(time_x, "die_radial_stress_MPa", "die radial stress", "")},
-         {"wall_shear_stress_MPa", line_curve(time_x, "wall_shear_stress_MPa", "wall shear stress", "")},
-         {"target_stress_MPa", line_curve(time_x, "target_stress_MPa", "target punch stress", "dt 2 lc rgb 'gray30'")}},
-        h);
-      if (cmd.empty())
-        return p.skip_reason = "no stress column", p;
-      p.script = preamble(p.name, run_name + ": punch and wall stresses", "../history.csv",
-                          "punch and die-wall stresses against time") +
-                 "set xlabel 'time [min]'\nset ylabel 'stress [MPa]'\n" + cmd + "\n";
-      return p;
-    }
-
     /// One series of curves sharing an axis: (column, title, style, factor).
     struct AxisCurves
     {
@@ -262,12 +228,12 @@ namespace hotpress::viz
       std::vector<std::tuple<std::string, std::string, std::string, double>> curves;
     };
 
-    /// A plot against time with @p left on the first axis and @p right on the
-    /// second -- or on the first if no left curve's column exists. Skipped
-    /// (with @p skip_reason) if no column of either exists.
-    PlotScript time_plot_two_axes(const std::string &name, const std::string &title,
+    /// A plot against time with @p left on the first axis and @p right (if
+    /// any) on the second -- or on the first if no left curve's column exists.
+    /// Skipped (with @p skip_reason) if no column of either exists.
+    PlotScript time_plot(const std::string &name, const std::string &title,
                                   const std::string &description, const std::string &skip_reason,
-                                  const CsvHeader &h, const AxisCurves &left, const AxisCurves &right)
+                                  const CsvHeader &h, const AxisCurves &left, const AxisCurves &right = {})
     {
       PlotScript p{name, "", ""};
       auto present = [&h](const AxisCurves &a) {
@@ -299,9 +265,31 @@ namespace hotpress::viz
       return p;
     }
 
+    PlotScript shrinkage_plot(const std::string &run_name, const CsvHeader &h)
+    {
+      return time_plot("shrinkage", run_name + ": shrinkage", "shrinkages phi against time",
+                       "no phi_x, phi_y, phi_z or phi_V column", h,
+                       {"shrinkage (current/initial)",
+                        {{"phi_x", "phi_x = R_x/R_x0", "", 1.0},
+                         {"phi_y", "phi_y = R_y/R_y0", "", 1.0},
+                         {"phi_z", "phi_z = H/H0", "", 1.0},
+                         {"phi_V", "phi_V = V/V0", "lw 2", 1.0}}});
+    }
+
+    PlotScript stress_plot(const std::string &run_name, const CsvHeader &h)
+    {
+      return time_plot("stresses", run_name + ": punch and wall stresses",
+                       "punch and die-wall stresses against time", "no stress column", h,
+                       {"stress [MPa]",
+                        {{"punch_stress_MPa", "punch stress", "lw 2", 1.0},
+                         {"die_radial_stress_MPa", "die radial stress", "", 1.0},
+                         {"wall_shear_stress_MPa", "wall shear stress", "", 1.0},
+                         {"target_stress_MPa", "target punch stress", "dt 2 lc rgb 'gray30'", 1.0}}});
+    }
+
     PlotScript travel_plot(const std::string &run_name, const CsvHeader &h)
     {
-      return time_plot_two_axes(
+      return time_plot(
         "travel", run_name + ": punch and ram travel",
         "punch travel (DEM) and ram travel (press) against time",
         "no punch_travel_m or ram_travel_m column", h,
@@ -311,7 +299,7 @@ namespace hotpress::viz
 
     PlotScript tooling_plot(const std::string &run_name, const CsvHeader &h)
     {
-      return time_plot_two_axes(
+      return time_plot(
         "tooling", run_name + ": tooling", "bore strain and tooling stresses against time",
         "no tooling columns (bore_radial_strain, max_von_mises_MPa)", h,
         {"bore radial strain [1e-3]", {{"bore_radial_strain", "bore radial strain", "lw 2", 1e3}}},
