@@ -1,5 +1,6 @@
 #include "coupling/checkpoint.h"
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,9 @@ namespace hotpress::coupling
   {
     constexpr char magic[] = "HOTPRESS-CHECKPOINT\n"; // 20 characters
 
+    volatile std::sig_atomic_t stop_flag = 0;
+    extern "C" void on_stop_signal(int) { stop_flag = 1; }
+
     std::uint64_t fnv1a64(const std::string &s)
     {
       std::uint64_t h = 1469598103934665603ull;
@@ -21,6 +25,21 @@ namespace hotpress::coupling
       return h;
     }
   } // namespace
+
+  StopSignals::StopSignals()
+  {
+    stop_flag = 0;
+    old_int_  = std::signal(SIGINT, on_stop_signal);
+    old_term_ = std::signal(SIGTERM, on_stop_signal);
+  }
+
+  StopSignals::~StopSignals()
+  {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+
+  bool stop_requested() { return stop_flag != 0; }
 
   std::string checkpoint_path(const std::string &dir) { return (fs::path(dir) / "checkpoint.bin").string(); }
 

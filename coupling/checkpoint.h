@@ -174,6 +174,24 @@ namespace hotpress::coupling
       }
   }
 
+  /// While alive, SIGINT and SIGTERM set a flag instead of ending the process
+  /// (a run then writes a checkpoint at its next consistent point and stops);
+  /// the previous handlers are restored on destruction.
+  class StopSignals
+  {
+  public:
+    StopSignals();
+    ~StopSignals();
+    StopSignals(const StopSignals &)            = delete;
+    StopSignals &operator=(const StopSignals &) = delete;
+
+  private:
+    void (*old_int_)(int);
+    void (*old_term_)(int);
+  };
+  /// Whether SIGINT/SIGTERM arrived since the current StopSignals was made.
+  bool stop_requested();
+
   /// Writes @p payload as DIR/checkpoint.bin (via checkpoint.tmp and a rename).
   void write_checkpoint_file(const std::string &dir, const std::string &payload);
   /// Reads and verifies DIR/checkpoint.bin; returns the payload. Throws
