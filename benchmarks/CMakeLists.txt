@@ -1,4 +1,10 @@
-# benchmarks: long studies and speed measurements (own targets, not tests)
+# benchmarks: speed measurements (own targets, not tests).
+
+# `hotpress bench`: the DEM loop on packed specimens (linked into the executable).
+add_library(hotpress_bench dem_bench.cc)
+target_include_directories(hotpress_bench PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hotpress_bench PUBLIC hotpress_scene hotpress_dem)
+hotpress_use_deal_ii(hotpress_bench)
 
 # Cost of one tooling solve per coupling step (direct and CG-AMG):
 #   ninja -C build bench_tooling && build/benchmarks/bench_tooling

@@ -1,15 +1,22 @@
-# hotpress_dem: the particle engine. Eigen and OpenMP only, never deal.II:
-# the fast-compiling, dependency-light core (ARCHITECTURE.md).
+# The particle engine. Eigen and OpenMP only, never deal.II (ARCHITECTURE.md):
+#   contact/   the contact laws, pure functions of a contact's inputs
+#              (header-only: hotpress_dem_contact)
+#   engine/    particles, neighbour search, walls, integration, servo,
+#              measurements (hotpress_dem)
+#   specimen/  specimen files, size distributions, the generator (hotpress_dem)
+add_library(hotpress_dem_contact INTERFACE)
+target_include_directories(hotpress_dem_contact INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_library(hotpress_dem
-  particles.cc
-  specimen.cc
-  dem_system.cc
-  neighbor_search.cc
-  measurements.cc
-  specimen_generator.cc
-  size_distribution.cc
-  niai_material.cc
+  engine/particles.cc
+  engine/dem_system.cc
+  engine/neighbor_search.cc
+  engine/measurements.cc
+  specimen/specimen.cc
+  specimen/specimen_generator.cc
+  specimen/size_distribution.cc
 )
 target_include_directories(hotpress_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hotpress_dem PUBLIC hotpress_common Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(hotpress_dem PUBLIC hotpress_dem_contact hotpress_material hotpress_common
+  Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(hotpress_dem PRIVATE ${HOTPRESS_WARNINGS} ${HOTPRESS_FAST_FLAGS})

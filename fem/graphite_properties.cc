@@ -1,6 +1,6 @@
 #include "fem/graphite_properties.h"
 
-#include "common/parameters.h"
+#include "params/parameters.h"
 #include "common/units.h"
 
 #include <sstream>

@@ -32,7 +32,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include "common/parameters.h"
+#include "params/parameters.h"
 #include "fem/graphite_properties.h"
 
 namespace hotpress::fem

@@ -9,7 +9,7 @@ cd "$root"
 scripts/install_dependencies.sh
 scripts/build.sh
 out="${1:-results/process_I_coupled}"
-"${BUILD_DIR:-build}/coupling/hotpress" run inputs/process_I_coupled.prm --output "$out" --force \
+"${BUILD_DIR:-build}/hotpress" run inputs/process_I_coupled.prm --output "$out" --force \
   --set "Output/vtk=true"
 echo
 echo "main job done. Results in $root/$out:"

@@ -21,7 +21,7 @@
 // wider than tall) it is a column on the press axis that spans exactly the
 // real compact's height, between the punch faces.
 
-#include "dem/dem_system.h"
+#include "dem/engine/dem_system.h"
 #include "viz/particle_fields.h"
 
 #include <array>

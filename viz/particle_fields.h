@@ -25,7 +25,7 @@
 // branch-vector form of the specimen's mean stress (exactly):
 //   sum_p V_p sigma_p = sum_pairs d_c F_n,c n_c (x) n_c + sum_walls l_w F_n,w n_w (x) n_w.
 
-#include "dem/dem_system.h"
+#include "dem/engine/dem_system.h"
 
 #include <array>
 #include <cstdint>

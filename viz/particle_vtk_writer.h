@@ -22,7 +22,7 @@
 // Both carry field data TimeValue [s] (read by ParaView as the time) and
 // display_scale (S).
 
-#include "dem/dem_system.h"
+#include "dem/engine/dem_system.h"
 #include "viz/display_frame.h"
 #include "viz/particle_fields.h"
 

@@ -49,7 +49,7 @@ namespace hotpress::viz
     /// The part index of a block name (stable: order of first appearance).
     int part_index(const std::string &name) const;
 
-    /// Every member, for checkpoints (coupling/checkpoint.h).
+    /// Every member, for checkpoints (run/checkpoint.h).
     auto tie() { return std::tie(file_, steps_, part_names_); }
 
   private:

@@ -18,7 +18,7 @@
 // Nothing is computed or written unless an object is constructed and
 // snapshot() called; construction only creates the directory.
 
-#include "dem/dem_system.h"
+#include "dem/engine/dem_system.h"
 #include "viz/particle_vtk_writer.h"
 #include "viz/pvd_series.h"
 
@@ -60,7 +60,7 @@ namespace hotpress::viz
     const PvdSeries                &dem_series() const { return dem_series_; }
     unsigned                        snapshots() const { return count_; }
 
-    /// The series state, for checkpoints (coupling/checkpoint.h).
+    /// The series state, for checkpoints (run/checkpoint.h).
     auto tie() { return std::tie(run_, dem_series_, files_, count_); }
 
   private:

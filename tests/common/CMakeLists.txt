@@ -1,5 +1,4 @@
 hotpress_add_gtest(test_common
-  SOURCES test_piecewise_linear.cc test_csv_json.cc test_parameters.cc test_text.cc
-  LIBS hotpress_parameters
-  DEAL_II ON
+  SOURCES test_piecewise_linear.cc test_csv_json.cc test_text.cc
+  LIBS hotpress_common
   LABELS unit)

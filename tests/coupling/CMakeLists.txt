@@ -11,7 +11,7 @@ hotpress_add_gtest(test_sundials_adapter
 # run_scene, ~2 min in all on one core.
 hotpress_add_gtest(test_coupled_consistency
   SOURCES test_coupled_consistency.cc
-  LIBS hotpress_coupling
+  LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
 
@@ -19,7 +19,7 @@ hotpress_add_gtest(test_coupled_consistency
 # T_act, rising while sintering, kept on cooling (~1 min on one core).
 hotpress_add_gtest(test_process_sintering
   SOURCES test_process_sintering.cc
-  LIBS hotpress_coupling
+  LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
 
@@ -27,20 +27,20 @@ hotpress_add_gtest(test_process_sintering
 # quasi-static Maxwell equations integrated independently with ARKode.
 hotpress_add_gtest(test_two_particle_reference
   SOURCES test_two_particle_reference.cc
-  LIBS hotpress_coupling
+  LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
 
 # Cold compaction scene: servo reaches and holds its target, density rises.
 hotpress_add_gtest(test_cold_compaction
   SOURCES test_cold_compaction.cc
-  LIBS hotpress_coupling
+  LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
 
 # Reduced versions of inputs/extreme/: stable, or stopped/warned with a diagnostic.
 hotpress_add_gtest(test_extreme_cases
   SOURCES test_extreme_cases.cc
-  LIBS hotpress_coupling
+  LIBS hotpress_run
   DEAL_II ON
   LABELS integration)

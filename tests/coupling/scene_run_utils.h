@@ -3,8 +3,8 @@
 // from inputs/ with overrides (one thread and no plots unless overridden),
 // run quietly into a fresh build/test_output/NAME, its history read back.
 #include "common/csv.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "run/process_run.h"
+#include "scene/scene.h"
 
 #include <filesystem>
 #include <string>
@@ -14,7 +14,7 @@ namespace hotpress::testing
 {
   struct SceneRun
   {
-    coupling::RunResult   result;
+    run::RunResult   result;
     std::filesystem::path dir;
     CsvTable history() const { return read_csv((dir / "history.csv").string()); }
   };
@@ -25,16 +25,16 @@ namespace hotpress::testing
                             const std::string &name)
   {
     overrides.insert(overrides.begin(), {"Run/threads=1", "Output/plots=false"});
-    const coupling::Scene scene =
-      coupling::load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/" + input, overrides);
+    const scene::Scene scene =
+      scene::load_scene(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/" + input, overrides);
     SceneRun r;
     r.dir = std::filesystem::path(HOTPRESS_BINARY_DIR) / "test_output" / name;
     std::filesystem::remove_all(r.dir);
     std::filesystem::create_directories(r.dir);
-    coupling::RunOptions opt;
+    run::RunOptions opt;
     opt.output_dir = r.dir.string();
     opt.quiet      = true;
-    r.result       = coupling::run_scene(scene, opt);
+    r.result       = run::run_scene(scene, opt);
     return r;
   }
 } // namespace hotpress::testing

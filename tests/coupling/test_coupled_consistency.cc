@@ -16,8 +16,8 @@
 //    particles the NiAl's thermal expansion.
 #include "common/csv.h"
 #include "common/units.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "run/process_run.h"
+#include "scene/scene.h"
 #include "coupling/tooling.h"
 #include "scene_run_utils.h"
 
@@ -48,7 +48,7 @@ namespace
 
   /// Runs @p scene_file with @p overrides (plus one thread, no plots, 10 min)
   /// into a fresh directory and reads its history back.
-  RunRecord run(const std::string &name, const std::string &scene_file, std::vector<std::string> overrides,
+  RunRecord run_case(const std::string &name, const std::string &scene_file, std::vector<std::string> overrides,
           const double stop_min = 10.0)
   {
     overrides.push_back("Run/stop time [min]=" + std::to_string(stop_min));
@@ -89,8 +89,8 @@ namespace
 
 TEST(Coupled, StiffNonExpandingToolingReproducesRigidWalls)
 {
-  const RunRecord rigid = run("rigid", "process_I.prm", {"Die/bore expansion=none"});
-  const RunRecord stiff = run("stiff", "process_I_coupled.prm",
+  const RunRecord rigid = run_case("rigid", "process_I.prm", {"Die/bore expansion=none"});
+  const RunRecord stiff = run_case("stiff", "process_I_coupled.prm",
                         {"Tooling/Graphite/Young's modulus [GPa]=20:1000",
                          "Tooling/Graphite/mean thermal expansion [1/K]=20:0"});
   const double d_rho = max_difference(rigid, stiff, "relative_density");
@@ -112,11 +112,11 @@ TEST(Coupled, StiffNonExpandingToolingReproducesRigidWalls)
 TEST(Coupled, StaggeredErrorFallsWithTheCouplingInterval)
 {
   // reference: the shortest interval; errors in the bore strain history
-  const RunRecord ref = run("interval_3.75", "process_I_coupled.prm", {"Coupling/interval [s]=3.75"});
+  const RunRecord ref = run_case("interval_3.75", "process_I_coupled.prm", {"Coupling/interval [s]=3.75"});
   std::vector<double> intervals = {60.0, 30.0, 15.0}, errors;
   for (const double h : intervals)
     {
-      const RunRecord r = run("interval_" + std::to_string(int(h)), "process_I_coupled.prm",
+      const RunRecord r = run_case("interval_" + std::to_string(int(h)), "process_I_coupled.prm",
                         {"Coupling/interval [s]=" + std::to_string(h)});
       errors.push_back(max_difference(r, ref, "bore_radial_strain"));
     }
@@ -133,7 +133,7 @@ TEST(Coupled, StaggeredErrorFallsWithTheCouplingInterval)
   EXPECT_LT(errors[2], 0.25 * scale);
   // the iterated scheme converges the loads within each interval: at 30 s it
   // is closer to the reference than staggered at 30 s
-  const RunRecord it = run("interval_iterated_30", "process_I_coupled.prm",
+  const RunRecord it = run_case("interval_iterated_30", "process_I_coupled.prm",
                            {"Coupling/scheme=iterated", "Coupling/tolerance=1e-7"});
   const double e_it = max_difference(it, ref, "bore_radial_strain");
   std::printf("[coupled] iterated, interval  30.0 s: max bore-strain error %.3e (%.2f %%), "
@@ -144,8 +144,8 @@ TEST(Coupled, StaggeredErrorFallsWithTheCouplingInterval)
 
 TEST(Coupled, StaggeredAndIteratedAgreeOnTheGraphiteDie)
 {
-  const RunRecord st = run("graphite_staggered", "process_I_coupled.prm", {"Coupling/scheme=staggered"});
-  const RunRecord it = run("graphite_iterated", "process_I_coupled.prm",
+  const RunRecord st = run_case("graphite_staggered", "process_I_coupled.prm", {"Coupling/scheme=staggered"});
+  const RunRecord it = run_case("graphite_iterated", "process_I_coupled.prm",
                      {"Coupling/scheme=iterated", "Coupling/tolerance=1e-7"});
   const double d_rho  = max_difference(st, it, "relative_density");
   const double d_bore = max_difference(st, it, "bore_radial_strain");
@@ -168,7 +168,7 @@ TEST(Coupled, OnASoftDieIteratedStaysStableWhereStaggeredDoesNot)
   double staggered_jump    = 0.0;
   try
     {
-      const RunRecord st = run("soft_staggered", "process_I_coupled.prm",
+      const RunRecord st = run_case("soft_staggered", "process_I_coupled.prm",
                          [] {
                            auto o = soft_die;
                            o.push_back("Coupling/interval [s]=2");
@@ -183,7 +183,7 @@ TEST(Coupled, OnASoftDieIteratedStaysStableWhereStaggeredDoesNot)
       staggered_stopped = true;
       std::printf("[coupled] soft die, staggered 2 s: %s\n", e.what());
     }
-  const RunRecord it = run("soft_iterated", "process_I_coupled.prm", [] {
+  const RunRecord it = run_case("soft_iterated", "process_I_coupled.prm", [] {
     auto o = soft_die;
     o.push_back("Coupling/scheme=iterated");
     o.push_back("Coupling/interval [s]=30");
@@ -213,9 +213,9 @@ TEST(Coupled, WithoutLoadTheBoreAndTheParticlesFollowTheirThermalExpansion)
   // no pressure, stopped before the activation temperature: the poured
   // specimen relaxes its initial die stress (~0.4 MPa) until at rest, then
   // heats at 15 degC/min; checked during heating (up to ~550 degC)
-  const RunRecord r = run("free_expansion", "process_I_coupled.prm",
+  const RunRecord r = run_case("free_expansion", "process_I_coupled.prm",
                     {"Process/pressure [MPa]=0", "Powder/activation temperature [degC]=1000"}, 50.0);
-  const Scene scene = load_scene(inputs + "process_I_coupled.prm");
+  const scene::Scene scene = scene::load_scene(inputs + "process_I_coupled.prm");
   const auto &g     = scene.tooling.graphite;
   const auto &mat   = scene.powder.material;
   ASSERT_GT(r.rows.size(), 10u);

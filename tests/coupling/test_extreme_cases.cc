@@ -31,13 +31,13 @@ namespace
     double                   mass_change = NAN;
   };
 
-  Outcome run(const std::string &name, std::vector<std::string> overrides)
+  Outcome run_case(const std::string &name, std::vector<std::string> overrides)
   {
     const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "extreme" / name;
     Outcome        o;
     try
       {
-        const RunResult r =
+        const run::RunResult r =
           hotpress::testing::run_input("extreme/" + name + ".prm", std::move(overrides), "extreme/" + name).result;
         o.completed       = true;
         o.warnings        = r.warnings;
@@ -88,7 +88,7 @@ namespace
 
 TEST(Extreme, HoldingNearMelting)
 {
-  const Outcome o = run("near_melting", {fast, "Run/stop time [min]=30"});
+  const Outcome o = run_case("near_melting", {fast, "Run/stop time [min]=30"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_GT(o.rho.back(), 0.8) << "fast densification at 1600 degC";
@@ -96,7 +96,7 @@ TEST(Extreme, HoldingNearMelting)
 
 TEST(Extreme, HeatingAt500DegreesPerMinuteSaysThePressureWasNotHeld)
 {
-  const Outcome o = run("fast_heating", {"Run/stop time [min]=12"});
+  const Outcome o = run_case("fast_heating", {"Run/stop time [min]=12"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_TRUE(has_warning(o, "maximum punch speed")) << "the punch could not follow";
@@ -104,27 +104,27 @@ TEST(Extreme, HeatingAt500DegreesPerMinuteSaysThePressureWasNotHeld)
 
 TEST(Extreme, ThreeHundredMegapascals)
 {
-  const Outcome o = run("high_pressure", {fast, "Run/stop time [min]=25"});
+  const Outcome o = run_case("high_pressure", {fast, "Run/stop time [min]=25"});
   expect_stable_or_diagnosed(o);
 }
 
 TEST(Extreme, YoungsModulusTimesHundred)
 {
-  const Outcome o = run("stiff_particles", {"Run/stop time [min]=5"});
+  const Outcome o = run_case("stiff_particles", {"Run/stop time [min]=5"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
 }
 
 TEST(Extreme, BarelyTouchingAtActivation)
 {
-  const Outcome o = run("barely_touching", {fast, "Run/stop time [min]=30"});
+  const Outcome o = run_case("barely_touching", {fast, "Run/stop time [min]=30"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
 }
 
 TEST(Extreme, MassScaling1e20SaysItIsNotQuasiStatic)
 {
-  const Outcome o = run("beta_1e20", {fast, "Run/stop time [min]=30"});
+  const Outcome o = run_case("beta_1e20", {fast, "Run/stop time [min]=30"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_TRUE(has_warning(o, "mass scaling")) << "inertia matters at beta = 1e20";
@@ -132,14 +132,14 @@ TEST(Extreme, MassScaling1e20SaysItIsNotQuasiStatic)
 
 TEST(Extreme, SoftDieCoupledIteratedIsStable)
 {
-  const Outcome o = run("soft_die_coupled", {"Run/stop time [min]=5"});
+  const Outcome o = run_case("soft_die_coupled", {"Run/stop time [min]=5"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
 }
 
 TEST(Extreme, FreeSinteringWithoutLoadSaysNothingHoldsThePacking)
 {
-  const Outcome o = run("free_sintering", {fast, "Run/stop time [min]=25"});
+  const Outcome o = run_case("free_sintering", {fast, "Run/stop time [min]=25"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_TRUE(has_warning(o, "without load"));
@@ -147,14 +147,14 @@ TEST(Extreme, FreeSinteringWithoutLoadSaysNothingHoldsThePacking)
 
 TEST(Extreme, SingleParticle)
 {
-  const Outcome o = run("single_particle", {"Process/isothermal duration [min]=2"});
+  const Outcome o = run_case("single_particle", {"Process/isothermal duration [min]=2"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
 }
 
 TEST(Extreme, TwoParticles)
 {
-  const Outcome o = run("two_particles", {"Process/isothermal duration [min]=5"});
+  const Outcome o = run_case("two_particles", {"Process/isothermal duration [min]=5"});
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_EQ(o.mass_change, 0.0);
   EXPECT_TRUE(o.warnings.empty()) << o.warnings.front();

@@ -30,7 +30,7 @@ namespace
     std::vector<std::string> stage;
   };
 
-  History run(const std::string &name, std::vector<std::string> overrides)
+  History run_case(const std::string &name, std::vector<std::string> overrides)
   {
     History h;
     h.table = hotpress::testing::run_input("process_I.prm", std::move(overrides), "process/" + name).history();
@@ -46,7 +46,7 @@ namespace
 TEST(Process, RelativeDensityUnchangedWhileHeatingBelowActivation)
 {
   // die CTE = NiAl CTE (11.5e-6 /K): heating up to 10 K below T_act = 683 degC
-  const History h = run("heating_below_activation",
+  const History h = run_case("heating_below_activation",
                         {"Die/bore expansion=constant", "Die/bore CTE [1/K]=11.5e-6",
                          "Run/stop time [min]=48"});
   double rho0 = NAN, T0 = NAN, max_dev = 0.0, T_max = 0.0;
@@ -69,7 +69,7 @@ TEST(Process, RelativeDensityUnchangedWhileHeatingBelowActivation)
 
 TEST(Process, ShortProcessDensifiesAndKeepsItsDensityOnCooling)
 {
-  const History h = run("short_process", {"Process/heating rate [degC/min]=200",
+  const History h = run_case("short_process", {"Process/heating rate [degC/min]=200",
                                           "Process/holding time [min]=4",
                                           "Process/cooling rate [degC/min]=200",
                                           "Process/final temperature [degC]=400"});

@@ -17,7 +17,7 @@
 // delta_e(a) (d delta_e / dF = (2/3) delta_e / F, dF_s/da = pi gamma_s
 // sin(Psi/2)) gives an explicit ODE for (a, delta_v), integrated with ARKode
 // through coupling/sundials_adapter.h to rtol 1e-10. This code is written
-// from the equations: it does not call the DEM law (dem/maxwell_sintering.h).
+// from the equations: it does not call the DEM law (dem/contact/maxwell_sintering.h).
 //
 // Start: the DEM bonds at t = 0 with delta_e = delta0 (the initial Hertz
 // force, larger than F_s here), a0 = sqrt(R* delta0), delta_max = delta0.
@@ -27,10 +27,10 @@
 // the ODE above holds. The first minute, where the DEM's mass-scaled
 // particles still lag the quasi-static motion, is not compared.
 #include "common/csv.h"
-#include "coupling/process_run.h"
-#include "coupling/scene.h"
+#include "run/process_run.h"
+#include "scene/scene.h"
 #include "coupling/sundials_adapter.h"
-#include "dem/powder_material.h"
+#include "material/powder_material.h"
 
 #include "scene_run_utils.h"
 
@@ -57,9 +57,9 @@ namespace
   {
     double r, R_star, rbar, E_star, D_eff, c_r, c_a, delta0, a0;
 
-    explicit QuasiStaticPair(const Scene &scene)
+    explicit QuasiStaticPair(const scene::Scene &scene)
     {
-      const dem::PowderMaterial &m = scene.powder.material;
+      const material::PowderMaterial &m = scene.powder.material;
       const double T  = scene.process.schedule.isothermal_temperature;
       r               = 0.5 * scene.specimen.particle_diameter * m.radius_scale(T);
       R_star          = r * r / (r + r);
@@ -213,14 +213,14 @@ namespace
 TEST(TwoParticleReference, NeckAndApproachMatchQuasiStaticMaxwellPair)
 {
   const double minutes = 30.0;
-  const Scene  scene   = load_scene(scene_file, {"Run/threads=1"});
+  const scene::Scene  scene   = scene::load_scene(scene_file, {"Run/threads=1"});
   const QuasiStaticPair ref(scene);
   const History         h = run_scene_history(minutes);
   ASSERT_GE(h.t.size(), 20u);
   EXPECT_NEAR(h.t.back(), 60.0 * minutes, 1.0);
 
   // the scene is what the reference assumes
-  const dem::PowderMaterial &m = scene.powder.material;
+  const material::PowderMaterial &m = scene.powder.material;
   const double T = scene.process.schedule.isothermal_temperature;
   for (std::size_t i = 0; i < h.t.size(); ++i)
     {

@@ -1,5 +1,7 @@
-hotpress_add_gtest(test_dem_laws
-  SOURCES test_contact_laws.cc test_dem_system.cc test_fast_math.cc
-  LIBS hotpress_dem LABELS unit)
-hotpress_add_gtest(test_size_distribution SOURCES test_size_distribution.cc LIBS hotpress_dem LABELS unit)
-hotpress_add_gtest(test_niai_material     SOURCES test_niai_material.cc     LIBS hotpress_dem LABELS unit)
+# The contact laws against closed forms; the engine (pairs, walls, threads,
+# state restore); the specimen's size distributions and random numbers.
+hotpress_add_gtest(test_dem_contact
+  SOURCES contact/test_contact_laws.cc contact/test_fast_math.cc
+  LIBS hotpress_dem_contact LABELS unit)
+hotpress_add_gtest(test_dem_engine SOURCES engine/test_dem_system.cc LIBS hotpress_dem LABELS unit)
+hotpress_add_gtest(test_size_distribution SOURCES specimen/test_size_distribution.cc LIBS hotpress_dem LABELS unit)

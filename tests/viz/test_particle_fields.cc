@@ -1,7 +1,7 @@
 // Per-particle and per-contact fields against analytic values and against
 // dem::measure() (the counts must agree with history.csv).
 
-#include "dem/measurements.h"
+#include "dem/engine/measurements.h"
 #include "viz/display_frame.h"
 #include "viz/particle_fields.h"
 #include "viz_test_utils.h"
@@ -42,7 +42,7 @@ namespace
 TEST(ParticleFields, LoveWeberStressOfTwoPressedSpheres)
 {
   const double r = 5e-6, delta = 2e-8, d = 2 * r - delta;
-  dem::DemSystem sys(specimen({{-d / 2, 0, 0, r}, {d / 2, 0, 0, r}}), dem::PowderMaterial{},
+  dem::DemSystem sys(specimen({{-d / 2, 0, 0, r}, {d / 2, 0, 0, r}}), material::PowderMaterial{},
                      elastic_parameters());
   sys.step(1e-12); // forces from the initial overlap, positions unchanged to ~1e-20 m
   ASSERT_EQ(sys.pairs().size(), 1u);
@@ -76,7 +76,7 @@ TEST(ParticleFields, UnequalSpheresSplitAtTheRadicalPlane)
   const double ri = 6e-6, rj = 3e-6, delta = 3e-8, d = ri + rj - delta;
   const double n[3] = {0.6, 0.0, 0.8};
   dem::DemSystem sys(specimen({{0, 0, 0, ri}, {d * n[0], d * n[1], d * n[2], rj}}),
-                     dem::PowderMaterial{}, elastic_parameters());
+                     material::PowderMaterial{}, elastic_parameters());
   sys.step(1e-12);
   const viz::ContactNetwork net = viz::contact_network(sys);
   ASSERT_EQ(net.size(), 1u);
@@ -96,7 +96,7 @@ TEST(ParticleFields, UnequalSpheresSplitAtTheRadicalPlane)
 TEST(ParticleFields, WallContactEntersTheStress)
 {
   const double r = 5e-6, delta = 2e-8;
-  dem::DemSystem sys(specimen({{0, 0, r - delta, r}}, 20e-6, 0.0, 100e-6), dem::PowderMaterial{},
+  dem::DemSystem sys(specimen({{0, 0, r - delta, r}}, 20e-6, 0.0, 100e-6), material::PowderMaterial{},
                      elastic_parameters());
   sys.step(1e-12);
   const double Fn = sys.wall_contacts(dem::bottom_punch).fn.at(0);
@@ -115,7 +115,7 @@ TEST(ParticleFields, BondedPairHasItsNeck)
   const double r = 5e-6, delta = 5e-8, d = 2 * r - delta;
   dem::DemParameters p = elastic_parameters();
   p.sintering.enabled  = true;
-  dem::DemSystem sys(specimen({{-d / 2, 0, 0, r}, {d / 2, 0, 0, r}}), dem::PowderMaterial{}, p);
+  dem::DemSystem sys(specimen({{-d / 2, 0, 0, r}, {d / 2, 0, 0, r}}), material::PowderMaterial{}, p);
   sys.step(1e-12);             // the neighbour list first: the sintering state is
   sys.set_temperature(1500.0); // allocated for the contacts known when T passes T_act
   for (int k = 0; k < 5; ++k)

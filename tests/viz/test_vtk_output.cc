@@ -1,6 +1,6 @@
 // The VTK files read back through VTK's own readers, and the ParaView series.
 
-#include "dem/measurements.h"
+#include "dem/engine/measurements.h"
 #include "viz/particle_fields.h"
 #include "viz/particle_vtk_writer.h"
 #include "viz/pvd_series.h"

@@ -1,8 +1,8 @@
 #pragma once
 // Small builders shared by the viz tests.
 
-#include "dem/dem_system.h"
-#include "dem/specimen.h"
+#include "dem/engine/dem_system.h"
+#include "dem/specimen/specimen.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -32,7 +32,7 @@ namespace hotpress::viz::testing
       dem::read_specimen(std::string(HOTPRESS_SOURCE_DIR) + "/inputs/specimens/small.csv");
     dem::DemParameters p;
     p.integration.threads = 1;
-    auto sys = std::make_unique<dem::DemSystem>(s, dem::PowderMaterial{}, p);
+    auto sys = std::make_unique<dem::DemSystem>(s, material::PowderMaterial{}, p);
     const double dt = sys->stable_time_step();
     for (unsigned k = 0; k < steps; ++k)
       {

@@ -1,0 +1,389 @@
+#include "app/cli.h"
+
+#include "benchmarks/dem_bench.h"
+
+#include "run/process_run.h"
+#include "run/run_output.h"
+#include "scene/scene.h"
+#include "scene/specimen_source.h"
+#include "material/niai_material.h"
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace hotpress::app
+{
+  namespace fs = std::filesystem;
+
+  namespace
+  {
+    /// Options that take a value; the rest are flags.
+    bool takes_value(const std::string &opt)
+    {
+      return opt == "--set" || opt == "--output" || opt == "-o" || opt == "--vary" ||
+             opt == "--resume" || opt == "--particles" || opt == "--threads" || opt == "--steps" ||
+             opt == "--range" || opt == "--repeats" || opt == "--reference" || opt == "--specimens" ||
+             opt == "--format" || opt == "--tolerance";
+    }
+
+    CliOptions parse_options(const std::vector<std::string> &args, std::size_t first)
+    {
+      CliOptions o;
+      for (std::size_t k = first; k < args.size(); ++k)
+        {
+          const std::string &a = args[k];
+          if (a == "--help" || a == "-h")
+            o.help = true;
+          else if (a == "--force")
+            o.force = true;
+          else if (a == "--quiet" || a == "-q")
+            o.quiet = true;
+          else if (a.rfind("-", 0) == 0 && a.size() > 1)
+            {
+              if (!takes_value(a))
+                throw std::invalid_argument("unknown option '" + a + "' (see 'hotpress " +
+                                            args[0] + " --help')");
+              if (k + 1 >= args.size())
+                throw std::invalid_argument("option " + a + " needs a value");
+              const std::string v = args[++k];
+              if (a == "--set")
+                o.overrides.push_back(v);
+              else if (a == "--output" || a == "-o")
+                o.output = v;
+              else if (a == "--vary")
+                o.vary.push_back(v);
+              else if (a == "--resume")
+                o.resume = v;
+              else
+                o.extra.emplace_back(a.substr(2), v);
+            }
+          else
+            o.positional.push_back(a);
+        }
+      return o;
+    }
+
+    std::string default_output(const std::string &scene_file)
+    {
+      return (fs::path("results") / fs::path(scene_file).stem()).string();
+    }
+
+    void print_general_help()
+    {
+      std::printf("hotpress: DEM + FEM simulation of uniaxial hot pressing of powders.\n\n"
+                  "Usage: hotpress COMMAND [options]   (hotpress COMMAND --help for details)\n\n"
+                  "Commands:\n");
+      for (const auto &c : commands())
+        std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
+      std::printf("\nScene files (.prm) describe a run in process-engineer units; "
+                  "'hotpress params' lists every entry.\n");
+    }
+
+    /// The reference listing: each subsection, and each entry with its
+    /// default, what is allowed and its documentation, walked from
+    /// ParameterHandler's own JSON listing of the declarations.
+    void print_reference(const boost::property_tree::ptree &node, const std::string &indent)
+    {
+      for (const auto &[name, child] : node)
+        {
+          if (child.count("default_value"))
+            {
+              std::printf("%sset %s = %s\n", indent.c_str(), name.c_str(),
+                          child.get<std::string>("default_value").c_str());
+              std::string doc = child.get<std::string>("documentation", "");
+              std::string line;
+              std::istringstream in(doc);
+              while (std::getline(in, line))
+                std::printf("%s    %s\n", indent.c_str(), line.c_str());
+              std::printf("%s    allowed: %s\n", indent.c_str(),
+                          child.get<std::string>("pattern_description", "").c_str());
+            }
+        }
+      for (const auto &[name, child] : node)
+        if (!child.count("default_value"))
+          {
+            std::printf("%ssubsection %s\n", indent.c_str(), name.c_str());
+            print_reference(child, indent + "  ");
+            std::printf("%send\n", indent.c_str());
+          }
+    }
+
+    const scene::Scene load_or_throw(const CliOptions &o, const std::string &command)
+    {
+      if (o.positional.size() != 1)
+        throw std::invalid_argument("'hotpress " + command + "' needs exactly one scene file (see --help)");
+      return scene::load_scene(o.positional[0], o.overrides);
+    }
+  } // namespace
+
+  int command_run(const CliOptions &o)
+  {
+    run::RunOptions opt;
+    opt.quiet = o.quiet;
+    std::string out;
+    scene::Scene       scene;
+    if (!o.resume.empty())
+      {
+        // continue a run from DIR/checkpoint.bin: the scene of the run (default DIR/scene.prm)
+        out = o.resume;
+        if (!fs::is_directory(out))
+          throw std::invalid_argument("--resume '" + out + "': no such run directory");
+        if (!o.output.empty() && fs::path(o.output) != fs::path(out))
+          throw std::invalid_argument("--resume DIR continues in DIR: --output must be omitted or the same");
+        if (o.positional.size() > 1)
+          throw std::invalid_argument("'hotpress run' needs at most one scene file with --resume");
+        scene      = scene::load_scene(o.positional.empty() ? (fs::path(out) / "scene.prm").string() : o.positional[0],
+                                o.overrides);
+        opt.resume = true;
+      }
+    else
+      {
+        scene = load_or_throw(o, "run");
+        out   = o.output.empty() ? default_output(scene.file) : o.output;
+        run::prepare_output_directory(out, o.force);
+      }
+    opt.output_dir = out;
+    if (!o.quiet)
+      std::printf("hotpress run %s -> %s\n  %s\n", scene.file.c_str(), out.c_str(),
+                  scene.run.title.c_str());
+    const run::RunResult r = run::run_scene(scene, opt);
+    for (const auto &w : r.warnings)
+      std::fprintf(stderr, "hotpress run: warning: %s\n", w.c_str());
+    if (r.interrupted)
+      {
+        std::fprintf(stderr,
+                     "hotpress run: stopped by a signal; the state is in %s/checkpoint.bin. "
+                     "Continue with: hotpress run %s --resume %s\n",
+                     out.c_str(), scene.file.c_str(), out.c_str());
+        return 130;
+      }
+    if (!o.quiet)
+      {
+        if (!r.measured.empty())
+          {
+            std::printf("model against measurement (%s):\n  t_heating [min]  measured  model   error\n",
+                        scene.measured.file.c_str());
+            for (const auto &p : r.measured)
+              std::printf("  %15.3f  %8.3f  %6.3f  %+6.3f\n", p.t_heating_min, p.measured, p.model,
+                          p.model - p.measured);
+          }
+        std::printf("done: results in %s (history.csv, summary.json, scene.prm)\n", out.c_str());
+      }
+    return 0;
+  }
+
+  int command_check(const CliOptions &o)
+  {
+    const scene::Scene scene = load_or_throw(o, "check");
+    std::printf("%s: ok (mode %s, %s%s)\n", scene.file.c_str(),
+                scene.run.mode == scene::RunMode::dem ? "dem" : scene.run.mode == scene::RunMode::coupled ? "coupled" : "tooling",
+                scene.needs_particles() ? "particles" : "no particles",
+                scene.can_sinter() ? ", sintering" : "");
+    return 0;
+  }
+
+  int command_params(const CliOptions &o)
+  {
+    dealii::ParameterHandler prm;
+    scene::declare_scene(prm);
+    if (o.get("format", "reference") == "reference")
+      std::printf("hotpress scene reference: every subsection and entry with its default, its\n"
+                  "unit (in the name), its documentation and the values allowed. Generated from\n"
+                  "the declarations in the code. A scene file sets only what differs from the\n"
+                  "defaults: 'set entry = value' lines inside 'subsection Name' ... 'end'.\n\n");
+    const std::string format = o.get("format", "reference");
+    if (format == "prm")
+      prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+    else if (format == "short")
+      prm.print_parameters(std::cout, dealii::ParameterHandler::ShortPRM);
+    else if (format == "json")
+      prm.print_parameters(std::cout, dealii::ParameterHandler::JSON);
+    else if (format == "reference")
+      {
+        std::stringstream js;
+        prm.print_parameters(js, dealii::ParameterHandler::JSON);
+        boost::property_tree::ptree tree;
+        boost::property_tree::read_json(js, tree);
+        print_reference(tree, "");
+      }
+    else
+      throw std::invalid_argument("--format must be reference, prm or short");
+    return 0;
+  }
+
+  int command_material(const CliOptions &)
+  {
+    std::printf("%s", material::derivation_report(material::derive_niai()).c_str());
+    return 0;
+  }
+
+  int command_generate(const CliOptions &o)
+  {
+    scene::Scene scene = load_or_throw(o, "generate");
+    if (scene.specimen.source != scene::SpecimenSource::generate)
+      throw scene::InputError(scene.file + ": 'hotpress generate' needs Specimen/source = generate");
+    const std::string out = o.output.empty() ? default_output(scene.file) : o.output;
+    run::prepare_output_directory(out, o.force);
+    dem::GeneratorReport report;
+    run::PhaseTimer           timer;
+    dem::Specimen        s;
+    {
+      auto t = timer.scope("generation");
+      s      = scene::make_specimen(scene, o.quiet, &report);
+    }
+    dem::write_specimen(out + "/specimen.csv", s);
+    run::write_text_file(out + "/scene.prm", scene.prm_as_run);
+    Json j;
+    j["scene"]                               = Json::raw(scene.json_as_run);
+    j["versions"]                            = run::version_info();
+    j["modules"]                             = Json(Json::Array{Json("dem")});
+    j["results"]["particles"]                = s.size();
+    j["results"]["poured_relative_density"]  = report.poured_relative_density;
+    j["results"]["fill_height_um"]           = report.height * 1e6;
+    j["results"]["coordination"]             = report.coordination;
+    j["results"]["simulated_time_s"]         = report.simulated_time;
+    j["results"]["steps"]                    = report.steps;
+    j["wall_time_s"]                         = timer.json();
+    run::write_text_file(out + "/summary.json", j.dump(2) + "\n");
+    std::printf("specimen: %zu particles, poured relative density %.4f, fill height %.2f um -> %s/specimen.csv\n",
+                s.size(), report.poured_relative_density, report.height * 1e6, out.c_str());
+    return 0;
+  }
+
+
+  const std::vector<Command> &commands()
+  {
+    static const std::vector<Command> table{
+      {"run", "run a scene", "hotpress run SCENE [--output DIR] [--set \"Sub/entry=value\" ...] [--force] [--quiet]\n"
+       "       hotpress run [SCENE] --resume DIR [--set ...]",
+       "Runs the scene: the modules it needs (particles, sintering, tooling), the process\n"
+       "schedule, and writes DIR/history.csv, DIR/summary.json and DIR/scene.prm.\n"
+       "DIR defaults to results/<scene name>; an existing non-empty DIR is refused unless\n"
+       "--force is given and it holds an earlier run. --set overrides an entry with the\n"
+       "same validation as the file (several --set allowed).\n"
+       "Checkpoints: every 'Output/checkpoint interval [min]' of simulated time, and when the run\n"
+       "is stopped by SIGINT (Ctrl-C) or SIGTERM (exit code 130), the whole state goes to\n"
+       "DIR/checkpoint.bin. --resume DIR continues the run in DIR from it (the scene defaults to\n"
+       "DIR/scene.prm and must be the one of the run); history.csv continues without lost or\n"
+       "repeated rows, and the result is bitwise that of an uninterrupted run for DEM-only scenes\n"
+       "(coupled: within the tooling solver's round-off).",
+       command_run},
+      {"check", "validate a scene without running it", "hotpress check SCENE [--set \"Sub/entry=value\" ...]",
+       "Parses and validates the scene (patterns, ranges, files it names, contradictions).\n"
+       "Exit code 0 and one line if it is valid; otherwise one message naming the file,\n"
+       "the entry, the value and what is allowed, and exit code 1.",
+       command_check},
+      {"params", "print the documented parameter reference", "hotpress params [--format reference|prm|short]",
+       "Prints every subsection and entry with its default, documentation and allowed values,\n"
+       "generated from the declarations in the code. --format prm prints a complete scene file\n"
+       "with the documentation as comments; --format short the entries and defaults only.",
+       command_params},
+      {"material", "print the NiAl data derived from physical constants", "hotpress material",
+       "Prints each derived material value (atomic volume, diffusion prefactor, surface energy,\n"
+       "dihedral angle, ...) with its formula, inputs and the published value (MODEL.md 5).",
+       command_material},
+      {"calibrate", "fit the GB activation enthalpy to measured densities",
+       "hotpress calibrate SCENE [--output DIR] [--range LOW:HIGH] [--tolerance T] [--set ...] [--force]",
+       "Fits Powder/GB activation enthalpy [kJ/mol] (the model's one fitted parameter) to the\n"
+       "measured densities named in the scene's 'Measured data/file', minimising the rms\n"
+       "difference at the measured instants: a scan of the range (default 150:250 kJ/mol),\n"
+       "then a golden-section search to the tolerance (default 0.5 kJ/mol). Each evaluation runs\n"
+       "the scene up to the last measured instant. Writes DIR/calibration.csv (every evaluation)\n"
+       "and DIR/summary.json (fitted value, error at each point); prints both.",
+       command_calibrate},
+      {"generate", "generate a specimen file", "hotpress generate SCENE [--output DIR] [--force]",
+       "Generates the specimen of a scene with Specimen/source = generate (loose cloud, dynamic\n"
+       "compaction, rest) and writes DIR/specimen.csv, DIR/summary.json and DIR/scene.prm.",
+       command_generate},
+      {"plot", "(re)write the PNG plots of a run directory", "hotpress plot DIR [--quiet]",
+       "Writes DIR/plots/*.png (and the gnuplot scripts *.gp beside them) from DIR/history.csv\n"
+       "and DIR/summary.json: density with temperature, punch stress and the measured points;\n"
+       "densification rate; shrinkages; punch and wall stresses; punch and ram travel; bore\n"
+       "strain and tooling stresses. A DIR/study.csv gives DIR/plots/error_vs_wall_time.png.\n"
+       "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox); says so if it is absent.",
+       command_plot},
+      {"bench", "time the DEM loop on packed specimens (ns per particle-step)",
+       "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] [--set ...]",
+       "Loads each specimen (default: the scene's, then inputs/specimens/large.csv if present)\n"
+       "to the scene's pressure with the servo (Process/loading time, load hold time), then\n"
+       "times the force and integration loop under load for each thread count from the same\n"
+       "packed state and prints one line per case:\n"
+       "  bench: specimen=S particles=N threads=T steps=K repeats=R ns_per_particle_step=X\n"
+       "(the minimum over R repeats). SCENE defaults to inputs/cold_compaction.prm (NiAl,\n"
+       "30 MPa, 20 degC): the workload of ../shared/peers (LAMMPS, LIGGGHTS).",
+       bench::command_bench},
+      {"study", "run a scene at several levels of entries: error against the finest, cost",
+       "hotpress study SCENE --vary \"Sub/entry=v1,v2,...\" [--vary ...] [--output DIR] [--set ...] [--force] [--quiet]",
+       "Runs SCENE once per level; level k sets the k-th value of every --vary (several --vary\n"
+       "are zipped). The LAST level is the reference: list the values from coarse to fine.\n"
+       "Writes DIR/level_K/ (each a full run), DIR/study.csv and DIR/study.md (values,\n"
+       "wall_time_s, steps, final density, error_history = max |rho - rho_ref| over the density\n"
+       "history, error_final, error_measured = at the measured instants, rms_vs_measurement)\n"
+       "and DIR/plots/error_vs_wall_time.png. A level that stops (unstable, out of range) is\n"
+       "reported as stopped with its diagnostic; every level is validated before any runs.\n"
+       "Default DIR: results/study_SCENE.",
+       command_study},
+    };
+    return table;
+  }
+
+  int cli_main(const std::vector<std::string> &args)
+  {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
+      {
+        print_general_help();
+        return args.empty() ? 1 : 0;
+      }
+    if (args[0] == "--version")
+      {
+        std::printf("%s\n", run::version_info().dump(2).c_str());
+        return 0;
+      }
+    for (const auto &c : commands())
+      if (c.name == args[0])
+        {
+          CliOptions o;
+          try
+            {
+              o = parse_options(args, 1);
+            }
+          catch (const std::invalid_argument &e)
+            {
+              std::fprintf(stderr, "hotpress %s: %s\nusage: %s\n", c.name.c_str(), e.what(), c.usage.c_str());
+              return 2;
+            }
+          if (o.help)
+            {
+              std::printf("usage: %s\n\n%s\n", c.usage.c_str(), c.help.c_str());
+              return 0;
+            }
+          try
+            {
+              return c.run(o);
+            }
+          catch (const scene::InputError &e)
+            {
+              std::fprintf(stderr, "hotpress %s: input error: %s\n", c.name.c_str(), e.what());
+              return 2;
+            }
+          catch (const std::invalid_argument &e)
+            {
+              std::fprintf(stderr, "hotpress %s: %s\n", c.name.c_str(), e.what());
+              return 2;
+            }
+          catch (const std::exception &e)
+            {
+              std::fprintf(stderr, "hotpress %s: error: %s\n", c.name.c_str(), e.what());
+              return 1;
+            }
+        }
+    std::fprintf(stderr, "hotpress: unknown command '%s' (hotpress --help lists them)\n", args[0].c_str());
+    return 2;
+  }
+} // namespace hotpress::app

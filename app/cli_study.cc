@@ -1,0 +1,250 @@
+// `hotpress study SCENE --vary "Sub/entry=v1,v2,...,vn" [--vary ...]`: one
+// scene run at several levels of one or more entries, the error of each level
+// against the finest and its cost.
+//
+// Levels: level k sets the k-th value of every --vary (several --vary are
+// zipped, so they need the same number of values). The LAST level is the
+// reference ("finest"): list the values from coarse to fine. Per level:
+// DIR/level_K/ (a complete run directory), and one row of DIR/study.csv and
+// DIR/study.md with the values varied, wall_time_s (the whole run), steps,
+// final_relative_density, and the errors against the finest level:
+//   error_history      max |rho - rho_ref| over the density history (the
+//                      reference interpolated at the level's row times)
+//   error_final        rho_final - rho_final,ref
+//   error_measured     max |rho - rho_ref| at the measured instants (if any)
+//   rms_vs_measurement rms of model - measured (if the scene names data)
+// and DIR/plots/error_vs_wall_time.png (viz/run_plots.h).
+
+#include "common/csv.h"
+#include "common/text.h"
+#include "app/cli.h"
+#include "run/process_run.h"
+#include "run/run_output.h"
+#include "scene/scene.h"
+#include "viz/run_plots.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hotpress::app
+{
+  namespace fs = std::filesystem;
+
+  namespace
+  {
+    struct Vary
+    {
+      std::string              entry; ///< "Sub/entry"
+      std::vector<std::string> values;
+    };
+
+    Vary parse_vary(const std::string &text)
+    {
+      const auto eq = text.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 >= text.size())
+        throw std::invalid_argument("--vary '" + text +
+                                    "': expected \"Subsection/entry=value1,value2,...\"");
+      Vary v;
+      v.entry  = text.substr(0, eq);
+      v.values = split_list(text.substr(eq + 1));
+      if (v.values.size() < 2)
+        throw std::invalid_argument("--vary '" + text + "': a study needs at least two values");
+      return v;
+    }
+
+    struct Level
+    {
+      std::vector<std::string> values;
+      double                   wall_time = 0.0, steps = 0.0, final_rho = NAN;
+      std::vector<double>      t, rho;
+      std::vector<double>      measured_model, measured_data;
+      double                   rms = NAN;
+      bool                     failed = false;
+      std::string              failure;
+    };
+
+    double interpolate(const std::vector<double> &x, const std::vector<double> &y, const double at)
+    {
+      if (at <= x.front())
+        return y.front();
+      if (at >= x.back())
+        return y.back();
+      const auto   it = std::upper_bound(x.begin(), x.end(), at);
+      const size_t k  = std::size_t(it - x.begin());
+      const double s  = (at - x[k - 1]) / (x[k] - x[k - 1]);
+      return y[k - 1] + s * (y[k] - y[k - 1]);
+    }
+
+    std::string fmt(const double v, const int digits = 4)
+    {
+      if (std::isnan(v))
+        return "";
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+      return buf;
+    }
+  } // namespace
+
+  int command_study(const CliOptions &o)
+  {
+    if (o.positional.size() != 1)
+      throw std::invalid_argument("'hotpress study' needs exactly one scene file (see --help)");
+    if (o.vary.empty())
+      throw std::invalid_argument("'hotpress study' needs at least one --vary \"Sub/entry=v1,v2,...\"");
+    std::vector<Vary> vary;
+    for (const auto &v : o.vary)
+      vary.push_back(parse_vary(v));
+    const std::size_t n = vary.front().values.size();
+    for (const auto &v : vary)
+      if (v.values.size() != n)
+        throw std::invalid_argument("--vary " + v.entry + " has " + std::to_string(v.values.size()) +
+                                    " values, --vary " + vary.front().entry + " has " +
+                                    std::to_string(n) + ": zipped entries need the same number");
+
+    // validate every level before anything runs or is written
+    std::vector<scene::Scene> scenes;
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        std::vector<std::string> ov = o.overrides;
+        for (const auto &v : vary)
+          ov.push_back(v.entry + "=" + v.values[k]);
+        scenes.push_back(scene::load_scene(o.positional[0], ov));
+      }
+    const std::string out =
+      o.output.empty() ? (fs::path("results") / ("study_" + fs::path(o.positional[0]).stem().string())).string()
+                       : o.output;
+    run::prepare_output_directory(out, o.force);
+
+    std::vector<Level> levels(n);
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        Level &L = levels[k];
+        for (const auto &v : vary)
+          L.values.push_back(v.values[k]);
+        const std::string dir = out + "/level_" + std::to_string(k + 1);
+        fs::create_directories(dir);
+        if (!o.quiet)
+          {
+            std::printf("study level %zu/%zu:", k + 1, n);
+            for (std::size_t j = 0; j < vary.size(); ++j)
+              std::printf(" %s = %s", vary[j].entry.c_str(), L.values[j].c_str());
+            std::printf("\n");
+            std::fflush(stdout);
+          }
+        run::RunOptions opt;
+        opt.output_dir = dir;
+        opt.quiet      = true;
+        const auto t0  = std::chrono::steady_clock::now();
+        try
+          {
+            const run::RunResult r = run::run_scene(scenes[k], opt);
+            L.rms             = r.rms_error;
+            for (const auto &p : r.measured)
+              L.measured_model.push_back(p.model), L.measured_data.push_back(p.measured);
+            const CsvTable h = read_csv(dir + "/history.csv");
+            if (h.has_column("relative_density"))
+              {
+                L.t         = h.numeric_column("time_s");
+                L.rho       = h.numeric_column("relative_density");
+                L.final_rho = L.rho.back();
+                L.steps     = h.numeric_column("steps").back();
+              }
+          }
+        catch (const std::exception &e)
+          {
+            // a level that stops (unstable, out of range) is a result of the study
+            L.failed  = true;
+            L.failure = e.what();
+          }
+        L.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!o.quiet)
+          std::printf("  %s in %.1f s%s%s\n", L.failed ? "stopped" : "done", L.wall_time,
+                      L.failed ? ": " : "", L.failed ? L.failure.c_str() : "");
+      }
+
+    const Level &ref = levels.back();
+    if (ref.failed || ref.rho.empty())
+      throw std::runtime_error("the finest level (the last value of --vary) did not complete: " +
+                               ref.failure + " (results of the levels are in " + out + ")");
+
+    // table
+    std::vector<std::string> header = {"level"};
+    for (const auto &v : vary)
+      header.push_back(v.entry);
+    for (const char *c : {"wall_time_s", "steps", "final_relative_density", "error_history",
+                          "error_final", "error_measured", "rms_vs_measurement", "status"})
+      header.push_back(c);
+    std::ofstream csv(out + "/study.csv"), md(out + "/study.md");
+    auto          row_out = [&](const std::vector<std::string> &cells) {
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        csv << (c ? "," : "") << (cells[c].find(',') != std::string::npos ? "\"" + cells[c] + "\"" : cells[c]);
+      csv << "\n";
+      md << "|";
+      for (const auto &c : cells)
+        md << " " << c << " |";
+      md << "\n";
+    };
+    md << "# Study of " << o.positional[0] << "\n\nErrors against the last (finest) level; "
+       << "densities are relative densities.\n\n";
+    row_out(header);
+    md << "|";
+    for (std::size_t c = 0; c < header.size(); ++c)
+      md << "---|";
+    md << "\n";
+    for (std::size_t k = 0; k < n; ++k)
+      {
+        const Level &L      = levels[k];
+        double       e_hist = NAN, e_final = NAN, e_meas = NAN;
+        if (!L.failed && !L.rho.empty())
+          {
+            e_hist = 0.0;
+            for (std::size_t i = 0; i < L.t.size(); ++i)
+              e_hist = std::max(e_hist, std::fabs(L.rho[i] - interpolate(ref.t, ref.rho, L.t[i])));
+            e_final = L.final_rho - ref.final_rho;
+            if (!L.measured_model.empty() && L.measured_model.size() == ref.measured_model.size())
+              {
+                // instants a run did not reach (stop time) have no model value
+                for (std::size_t i = 0; i < L.measured_model.size(); ++i)
+                  if (std::isfinite(L.measured_model[i]) && std::isfinite(ref.measured_model[i]))
+                    e_meas = std::max(std::isnan(e_meas) ? 0.0 : e_meas,
+                                      std::fabs(L.measured_model[i] - ref.measured_model[i]));
+              }
+          }
+        std::vector<std::string> cells = {std::to_string(k + 1)};
+        for (const auto &v : L.values)
+          cells.push_back(v);
+        cells.push_back(fmt(L.wall_time));
+        cells.push_back(fmt(L.steps, 10));
+        cells.push_back(fmt(L.final_rho));
+        cells.push_back(fmt(e_hist, 3));
+        cells.push_back(fmt(e_final, 3));
+        cells.push_back(fmt(e_meas, 3));
+        cells.push_back(fmt(L.rms, 3));
+        cells.push_back(L.failed ? "stopped" : (k + 1 == n ? "reference" : "ok"));
+        row_out(cells);
+      }
+    for (const auto &L : levels)
+      if (L.failed)
+        md << "\n- level with " << L.values.front() << ": stopped: " << L.failure << "\n";
+    csv.close();
+    md.close();
+    fs::create_directories(out + "/plots");
+    const viz::PlotReport p = viz::write_study_plot(out + "/study.csv", out + "/plots/error_vs_wall_time.png");
+    if (!o.quiet)
+      {
+        std::ifstream in(out + "/study.md");
+        std::printf("\n%s\n", std::string(std::istreambuf_iterator<char>(in), {}).c_str());
+        for (const auto &s : p.skipped)
+          std::printf("plot skipped: %s\n", s.c_str());
+        std::printf("results in %s (study.csv, study.md, plots/, level_*/)\n", out.c_str());
+      }
+    return 0;
+  }
+} // namespace hotpress::app

@@ -1,0 +1,264 @@
+#pragma once
+// Maxwell viscoelastic sintering contact (MODEL.md 4): an elastic spring in
+// series with a viscous dashpot (the Maxwell element), in parallel with the
+// attractive sintering driving force.
+//
+//   F_n = F_M + F_d - F_s         net normal force, compressive positive
+//   F_M = F_e(delta_e) = eta * d(delta_v)/dt,   delta = delta_e + delta_v
+//   F_s = pi gamma_s [4 rbar (1 - cos(Psi/2)) + a sin(Psi/2)]   (attractive)
+//   eta = pi a^4 / (8 D_eff),  D_eff = D_gb delta_gb Omega / (k_B T)
+//   da/dt = rbar * d(delta)/dt / a,  a0 = sqrt(rbar delta0 / 2) = sqrt(R* delta0),
+//   capped at a_max = rbar sin(Psi/2)
+// with rbar = 2 r_i r_j/(r_i + r_j) = 2 R*, and F_d = c_n d(delta_e)/dt the
+// damping of the elastic rate (MODEL.md 4: "plus damping of the elastic rate").
+// Conventions: see hertz_normal.h.
+//
+// Choices where MODEL.md leaves a detail open (collected in docs/model.md):
+//  * The spring is Hertz in the elastic overlap, extended as an odd function
+//    into tension, F_e(delta_e) = sign(delta_e) (4/3) E* sqrt(R*) |delta_e|^{3/2},
+//    so that a bonded contact can carry tension (MODEL.md 4, cooling) with a
+//    smooth, monotone spring law.
+//  * Update of the element over a step: exponential integration of
+//    dF_M/dt = k (delta_dot - F_M/eta) with the tangent stiffness k frozen at
+//    the step's midpoint elastic overlap:
+//      F_M(n+1) = eta delta_dot + (F_M(n) - eta delta_dot) exp(-k dt/eta).
+//    F_M(n+1) is a convex combination of F_M(n) and the viscous limit
+//    eta*delta_dot, so the update is L-stable and cannot overshoot or ring for
+//    any dt/tau (tau = eta/k); for dt << tau it reduces to the elastic
+//    increment k*d(delta). The elastic overlap is recovered by inverting the
+//    spring, and the viscous overlap is the rest.
+//  * Neck growth uses the largest overlap reached since bonding, so
+//    a^2 = a0^2 + 2 rbar (delta_max - delta0): exactly da/dt = rbar
+//    d(delta)/dt / a while the contact approaches, and a neck never shrinks
+//    (elastic vibrations do not ratchet it up or wear it down).
+//  * When diffusion stops (T < T_act on cooling, or the neck reached a_max)
+//    the viscous overlap freezes and the contact is elastic about it; the
+//    capillary force F_s is kept (with the neck frozen), so the net force is
+//    continuous at the freeze. (The authors' code drops F_s at a_max, a jump
+//    of F_s that MODEL.md 4 asks to avoid; its effect on density is < 1e-3.)
+//  * A bond can break only when diffusion is frozen (cooled below T_act, or
+//    capped): while it flows, tension relaxes viscously. It breaks when the
+//    tension in the spring, -(F_M + F_d), exceeds sigma_b pi a^2; the
+//    capillary force F_s is the neck's own surface tension, which
+//    compresses the neck rather than loading it, so it is not counted. A
+//    broken contact keeps its viscous offset: its broken, flattened surfaces
+//    touch elastically (Kelvin-Voigt) about delta_v.
+
+#include "dem/contact/fast_math.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hotpress::dem
+{
+  /// Per-contact Maxwell state (history), committed once per accepted step.
+  /// The geometric lengths (viscous overlap, neck, largest overlap) are
+  /// stored at the reference temperature, in units of r0: they are part of
+  /// the particles' shape and expand and contract with them,
+  /// length(T) = s(T) length_ref, s = r(T)/r0. Without this, cooling a
+  /// sintered body would pull its necks apart by alpha dT delta_v (a
+  /// spurious tension). The elastic overlap is a deformation, stored as is.
+  struct MaxwellState
+  {
+    double delta_v   = 0.0; ///< viscous overlap at T0 [m]
+    double delta_e   = 0.0; ///< elastic overlap [m]
+    double neck      = 0.0; ///< neck radius a at T0 [m]
+    double delta_max = 0.0; ///< largest overlap since bonding, at T0 [m]
+    bool   capped    = false; ///< neck reached a_max: sintering of this contact ended
+  };
+
+  struct MaxwellSinteringParameters
+  {
+    double surface_energy  = 1.57;                    ///< gamma_s [J/m^2]
+    double dihedral_angle  = 145.0 * M_PI / 180.0;    ///< Psi [rad]
+    double bond_strength   = 100.0e6;                 ///< sigma_b [Pa]
+    double damping_ratio   = 0.3;                     ///< xi of the elastic rate
+  };
+
+  class MaxwellSintering
+  {
+  public:
+    explicit MaxwellSintering(const MaxwellSinteringParameters &p)
+      : p_(p), half_sin_(std::sin(0.5 * p.dihedral_angle)),
+        c_r_(M_PI * p.surface_energy * 4.0 * (1.0 - std::cos(0.5 * p.dihedral_angle))),
+        c_a_(M_PI * p.surface_energy * std::sin(0.5 * p.dihedral_angle))
+    {
+      if (!(p.surface_energy > 0.0))
+        throw std::invalid_argument("MaxwellSintering: surface energy gamma_s = " +
+                                    std::to_string(p.surface_energy) + " J/m^2 must be > 0");
+      if (!(p.dihedral_angle > 0.0) || !(p.dihedral_angle < M_PI))
+        throw std::invalid_argument("MaxwellSintering: dihedral angle Psi = " +
+                                    std::to_string(p.dihedral_angle * 180.0 / M_PI) +
+                                    " deg must be in (0, 180)");
+      if (!(p.bond_strength >= 0.0))
+        throw std::invalid_argument("MaxwellSintering: bond strength = " +
+                                    std::to_string(p.bond_strength) + " Pa must be >= 0");
+      if (!(p.damping_ratio >= 0.0 && p.damping_ratio <= 1.0))
+        throw std::invalid_argument("MaxwellSintering: damping ratio = " +
+                                    std::to_string(p.damping_ratio) + " must be in [0, 1]");
+    }
+
+    const MaxwellSinteringParameters &parameters() const { return p_; }
+
+    /// F_s = pi gamma_s [4 rbar (1 - cos(Psi/2)) + a sin(Psi/2)] [N].
+    double driving_force(const double rbar, const double a) const { return c_r_ * rbar + c_a_ * a; }
+    /// a_max = rbar sin(Psi/2) [m].
+    double max_neck(const double rbar) const { return rbar * half_sin_; }
+    /// Tensile force that breaks the bond, sigma_b pi a^2 [N].
+    double bond_capacity(const double a) const { return p_.bond_strength * M_PI * a * a; }
+
+    /// eta = pi a^4 / (8 D_eff) [N s/m]; D_eff in m^5/(N s).
+    static double viscosity(const double a, const double D_eff)
+    {
+      const double a2 = a * a;
+      return M_PI * a2 * a2 / (8.0 * D_eff);
+    }
+    /// a0 = sqrt(rbar delta0 / 2) = sqrt(R* delta0): the Hertz contact radius.
+    static double initial_neck(const double R_star, const double delta0)
+    {
+      return std::sqrt(R_star * std::max(delta0, 0.0));
+    }
+
+    /// Odd Hertz spring: F_e = sign(d) (4/3) E* sqrt(R*) |d|^{3/2} [N].
+    static double spring_force(const double E_star, const double sqrt_R, const double d)
+    {
+      const double ad = std::fabs(d);
+      return std::copysign((4.0 / 3.0) * E_star * sqrt_R * ad * std::sqrt(ad), d);
+    }
+    /// Tangent stiffness 2 E* sqrt(R* |d|) [N/m].
+    static double spring_stiffness(const double E_star, const double sqrt_R, const double d)
+    {
+      return 2.0 * E_star * sqrt_R * std::sqrt(std::fabs(d));
+    }
+    /// Inverse of spring_force: the elastic overlap carrying F.
+    static double spring_overlap(const double E_star, const double sqrt_R, const double F)
+    {
+      const double x = 0.75 * std::fabs(F) / (E_star * sqrt_R);
+      return std::copysign(cbrt_fast(x * x), F); // = |x|^{2/3} (relative error < 1e-10)
+    }
+
+    /// Exponential (L-stable) update of a Maxwell element with spring
+    /// stiffness k and viscosity eta, driven at the overlap rate delta_dot
+    /// over dt, from force F0. Exact for constant k, eta, delta_dot.
+    static double relax(const double F0, const double eta, const double k,
+                        const double delta_dot, const double dt)
+    {
+      const double F_visc = eta * delta_dot;             // viscous limit
+      const double h      = eta > 0.0 ? k * dt / eta : INFINITY; // dt / tau
+      return F_visc + (F0 - F_visc) * std::exp(-h);
+    }
+
+    struct Result
+    {
+      double normal_force; ///< F_M + F_d - F_s, compressive positive [N]
+      double spring_force; ///< F_M [N]
+      double damping_force;///< F_d [N]
+      double driving_force;///< F_s [N]
+      double stiffness;    ///< tangent spring stiffness used [N/m]
+    };
+
+    /// One step of a bonded contact at current overlap @p delta.
+    /// @p flowing: diffusion active (T >= T_act); a capped contact never flows.
+    /// @p delta_dot: kinematic overlap rate (damping of a frozen contact).
+    /// @p scale: s = r(T)/r0, which converts the stored geometric lengths.
+    Result step(MaxwellState &st, const double delta, const double delta_dot, const double dt,
+                const double E_star, const double sqrt_R, const double rbar,
+                const double m_star, const double D_eff, const bool flowing,
+                const double scale = 1.0) const
+    {
+      // the state in current lengths
+      MaxwellState s = st;
+      s.delta_v *= scale, s.neck *= scale, s.delta_max *= scale;
+      const Result r = step_current(s, delta, delta_dot, dt, E_star, sqrt_R, rbar, m_star, D_eff, flowing);
+      const double inv = 1.0 / scale;
+      st = s;
+      st.delta_v *= inv, st.neck *= inv, st.delta_max *= inv;
+      return r;
+    }
+
+    /// The tensile spring force at which the bond breaks, if it can now (frozen).
+    bool breaks(const MaxwellState &st, const Result &r, const bool flowing, const double scale) const
+    {
+      const bool frozen = !flowing || st.capped;
+      const double a    = st.neck * scale;
+      return frozen && -(r.spring_force + r.damping_force) > bond_capacity(a);
+    }
+
+  private:
+    Result step_current(MaxwellState &s, const double delta, const double delta_dot, const double dt,
+                        const double E_star, const double sqrt_R, const double rbar,
+                        const double m_star, const double D_eff, const bool flowing) const
+    {
+      Result r;
+      if (flowing && !s.capped)
+        {
+          const double delta_prev = s.delta_e + s.delta_v;
+          const double d_delta    = delta - delta_prev;
+          const double rate       = d_delta / dt;
+          // tangent stiffness at the step's midpoint elastic overlap
+          const double k   = spring_stiffness(E_star, sqrt_R, s.delta_e + 0.5 * d_delta);
+          const double F0  = spring_force(E_star, sqrt_R, s.delta_e);
+          const double eta = viscosity(s.neck, D_eff);
+          const double F1  = relax(F0, eta, k, rate, dt);
+          const double de1 = spring_overlap(E_star, sqrt_R, F1);
+          const double elastic_rate = (de1 - s.delta_e) / dt;
+          s.delta_e = de1;
+          s.delta_v = delta - de1;
+          // neck growth from the largest overlap reached: a^2 += 2 rbar d(delta_max)
+          if (delta > s.delta_max)
+            {
+              const double a2  = s.neck * s.neck + 2.0 * rbar * (delta - s.delta_max);
+              s.delta_max      = delta;
+              const double cap = max_neck(rbar);
+              if (a2 >= cap * cap)
+                {
+                  s.neck   = cap;
+                  s.capped = true; // equilibrium neck: sintering of this contact ends
+                }
+              else
+                s.neck = std::sqrt(a2);
+            }
+          r.spring_force  = F1;
+          r.stiffness     = k;
+          r.damping_force = 2.0 * p_.damping_ratio * std::sqrt(m_star * k) * elastic_rate;
+          r.driving_force = driving_force(rbar, s.neck);
+          r.normal_force  = F1 + r.damping_force - r.driving_force;
+        }
+      else
+        {
+          // frozen flow: elastic about the viscous offset
+          s.delta_e       = delta - s.delta_v;
+          r.spring_force  = spring_force(E_star, sqrt_R, s.delta_e);
+          r.stiffness     = spring_stiffness(E_star, sqrt_R, s.delta_e);
+          r.damping_force = 2.0 * p_.damping_ratio * std::sqrt(m_star * r.stiffness) * delta_dot;
+          r.driving_force = driving_force(rbar, s.neck);
+          r.normal_force  = r.spring_force + r.damping_force - r.driving_force;
+        }
+      return r;
+    }
+
+  public:
+
+    /// Bond a contact at overlap delta (KV -> Maxwell transition): the spring
+    /// starts from the current Hertz force (delta_v = 0, delta_e = delta).
+    /// A contact whose bond broke earlier keeps its viscous offset:
+    /// @p delta_v_ref (at T0) and its neck @p neck_ref (at T0), if larger.
+    static MaxwellState bond(const double R_star, const double delta, const double scale = 1.0,
+                             const double delta_v_ref = 0.0, const double neck_ref = 0.0)
+    {
+      MaxwellState s;
+      const double dv = delta_v_ref * scale;
+      s.delta_e   = delta - dv;
+      s.delta_v   = delta_v_ref;
+      s.neck      = std::max(initial_neck(R_star, s.delta_e) / scale, neck_ref);
+      s.delta_max = delta / scale;
+      s.capped    = false;
+      return s;
+    }
+
+  private:
+    MaxwellSinteringParameters p_;
+    double                     half_sin_, c_r_, c_a_;
+  };
+} // namespace hotpress::dem

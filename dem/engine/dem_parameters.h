@@ -1,0 +1,62 @@
+#pragma once
+// Parameters of the DEM engine (SI). The scene layer (coupling/) declares and
+// parses them from the scene file, in process-engineer units.
+
+#include "dem/contact/maxwell_sintering.h"
+#include "dem/engine/walls.h"
+#include "material/powder_material.h"
+
+namespace hotpress::dem
+{
+  enum class TangentialStiffness
+  {
+    mindlin, ///< k_t = 8 G* sqrt(R* delta)
+    ratio    ///< k_t = ratio * k_n
+  };
+
+  /// Kelvin-Voigt contact law for compaction, heating and cooling (MODEL.md 3).
+  struct ContactParameters
+  {
+    double              damping_ratio            = 0.3; ///< xi, fraction of critical
+    double              friction                 = 0.3; ///< particle-particle mu
+    TangentialStiffness tangential_stiffness     = TangentialStiffness::mindlin;
+    double              tangential_ratio         = 0.8; ///< k_t/k_n when ratio
+    double              tangential_damping_ratio = 0.3; ///< xi_t
+  };
+
+  /// The sintering stage (MODEL.md 4).
+  struct SinteringParameters
+  {
+    bool   enabled = true; ///< build sintering state at all (false: never bond)
+    /// Tangential viscous resistance of bonded contacts as a fraction of the
+    /// normal viscosity (Parhami-McMeeking-type); 0 = off, as in the reference.
+    double tangential_viscosity_fraction = 0.0;
+  };
+
+  struct IntegrationParameters
+  {
+    double   mass_scaling         = 1.0e17; ///< beta
+    double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
+    double   max_time_step        = 10.0;   ///< upper bound on dt [s]
+    unsigned time_step_interval   = 50;     ///< steps between dt updates
+    double   skin                 = 0.3e-6; ///< neighbour-list skin [m]
+    /// Overlap (relative to the smallest radius) assumed for the time step when
+    /// there are few contacts, so free flight still resolves impacts [-].
+    double   reference_overlap    = 1.0e-3;
+    double   gravity              = 0.0;    ///< body acceleration along -z [m/s^2] (scaled masses)
+    /// Background (mass-proportional) viscous damping: velocities and spins
+    /// decay as exp(-t/tau); tau = 0 turns it off (the default for process
+    /// runs; the specimen generator uses it to bring rattlers to rest) [s].
+    double   background_damping_time = 0.0;
+    int      threads              = 0;      ///< 0: all cores
+  };
+
+  struct DemParameters
+  {
+    ContactParameters     contact;
+    SinteringParameters   sintering;
+    IntegrationParameters integration;
+    WallMaterial          die_wall;   ///< the die bore as a contact partner
+    WallMaterial          punch;      ///< the punch faces as contact partners
+  };
+} // namespace hotpress::dem

@@ -1,0 +1,236 @@
+#pragma once
+// The DEM engine: particles, contacts with history, walls, the contact laws
+// and the explicit time integration (MODEL.md 3, 4, 6, 7).
+//
+// One step (symplectic Euler / leap-frog form of velocity Verlet):
+//   1. rebuild the neighbour lists if a particle, radius or wall moved more
+//      than the skin allows (history carried over);
+//   2. pair forces, each contact independently from committed history, into
+//      per-contact buffers (parallel over contacts);
+//   3. wall forces likewise (parallel over wall contacts);
+//   4. per particle, gather its contacts' forces in a fixed order, then
+//      v += F/m dt, w += T/I dt, x += v dt (parallel over particles);
+//   5. wall reactions summed serially in a fixed order.
+// Because every sum has a fixed order, results are bitwise identical for any
+// number of threads.
+
+#include "dem/contact/coulomb_friction.h"
+#include "dem/engine/dem_parameters.h"
+#include "dem/contact/maxwell_sintering.h"
+#include "dem/engine/particles.h"
+#include "dem/specimen/specimen.h"
+#include "dem/engine/walls.h"
+
+#include <cstdint>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+namespace hotpress::dem
+{
+  /// Contacts between particle pairs within the neighbour cutoff: structure of
+  /// arrays, sorted by (i, j), i < j. Per-contact constants, history and the
+  /// last step's results live side by side (ARCHITECTURE.md 2: constants,
+  /// kinematics and history are kept apart and passed explicitly).
+  struct PairContacts
+  {
+    enum Flag : std::uint8_t
+    {
+      touching = 1, ///< positive overlap at the last step
+      bonded   = 2, ///< a sintering (Maxwell) contact
+      broken   = 4  ///< a bond that broke: Kelvin-Voigt about its kept viscous offset
+    };
+    // identity and constants (built with the list)
+    std::vector<std::uint32_t> i, j;
+    std::vector<double>        sqrt_R0; ///< sqrt(R*) at T0
+    std::vector<double>        m_star;  ///< mass-scaled effective mass [kg]
+    // history
+    std::vector<double>        sx, sy, sz; ///< tangential spring [m] (KV) / tangential force [N] (bonded)
+    std::vector<std::uint8_t>  flags;
+    std::vector<MaxwellState>  maxwell;    ///< allocated only when sintering can occur
+    // results of the last step (the per-contact forces only with several threads)
+    std::vector<double> fx, fy, fz; ///< force on i [N]
+    std::vector<double> cx, cy, cz; ///< n x F_t [N]; torque on i = l_i c, on j = l_j c
+    std::vector<double> li, lj;     ///< lever arms [m]
+    std::vector<double> fn;         ///< net normal force, compressive + [N]
+    std::size_t size() const { return i.size(); }
+    /// Every member, for checkpoints (run/checkpoint.h).
+    auto tie()
+    {
+      return std::tie(i, j, sqrt_R0, m_star, sx, sy, sz, flags, maxwell, fx, fy, fz, cx, cy, cz, li,
+                      lj, fn);
+    }
+  };
+
+  /// Candidate particles of one wall and their contact history.
+  struct WallContacts
+  {
+    std::vector<std::uint32_t> p;             ///< particle index, increasing
+    std::vector<double>        sx, sy, sz;    ///< tangential spring [m]
+    std::vector<std::uint8_t>  touching;
+    std::vector<double>        fx, fy, fz, tx, ty, tz; ///< force/torque on the particle
+    std::vector<double>        fn, kn, ft_axial;       ///< for the reactions
+    std::size_t size() const { return p.size(); }
+    /// Every member, for checkpoints (run/checkpoint.h).
+    auto tie() { return std::tie(p, sx, sy, sz, touching, fx, fy, fz, tx, ty, tz, fn, kn, ft_axial); }
+  };
+
+  /// Counters of what the engine did (for progress, summaries and benchmarks).
+  struct DemCounters
+  {
+    std::uint64_t steps           = 0;
+    std::uint64_t rebuilds        = 0;
+    std::uint64_t bonds_formed    = 0;
+    std::uint64_t bonds_broken    = 0;
+  };
+
+  class DemSystem
+  {
+  public:
+    /// Builds the particle store from a specimen (radii at T0) and sets the
+    /// walls to the specimen's die. Throws std::invalid_argument on bad input.
+    DemSystem(const Specimen &specimen, const material::PowderMaterial &material,
+              const DemParameters &parameters);
+    ~DemSystem();
+    DemSystem(const DemSystem &)            = delete;
+    DemSystem &operator=(const DemSystem &) = delete;
+
+    /// Uniform temperature [K]: radii r = r0 (1 + alpha (T - T0)) and the
+    /// temperature-dependent moduli and diffusivity.
+    void   set_temperature(double T);
+    double temperature() const { return temperature_; }
+    /// Whether contacts sinter now (T >= T_act and sintering enabled).
+    bool diffusion_active() const { return diffusion_active_; }
+
+    DieWalls       &walls() { return walls_; }
+    const DieWalls &walls() const { return walls_; }
+
+    /// One time step of length dt [s].
+    void step(double dt);
+    /// Stable time step C min sqrt(m*/k) over current contacts (with the
+    /// tangential/rotational mode), capped by max_time_step [s].
+    double stable_time_step() const;
+
+    const WallReactions &reactions() const { return reactions_; }
+    const ParticleStore &particles() const { return particles_; }
+    ParticleStore       &particles_mutable() { return particles_; }
+    const PairContacts  &pairs() const { return pairs_; }
+    const WallContacts  &wall_contacts(unsigned w) const { return wall_[w]; }
+    const material::PowderMaterial &material() const { return material_; }
+    const DemParameters  &parameters() const { return parameters_; }
+    const DemCounters    &counters() const { return counters_; }
+    double                time() const { return time_; }
+    void                  set_time(double t) { time_ = t; }
+    /// Current E* of a particle pair and of a particle with wall w [Pa].
+    double pair_modulus() const { return E_star_pp_; }
+    double wall_modulus(unsigned w) const { return E_star_w_[w]; }
+    double radius_scale() const { return radius_scale_; }
+    int    threads() const { return threads_; }
+    /// Changes the mass scaling factor beta.
+    void set_mass_scaling(double beta);
+    /// Turns the body acceleration (generation only) on or off [m/s^2, along -z].
+    void set_gravity(double g) { gravity_ = g; }
+    /// Background damping time tau [s] (0: off).
+    void set_background_damping(double tau) { parameters_.integration.background_damping_time = tau; }
+    /// Scales every contact modulus (E*, G*) by f: a numerical device of the
+    /// specimen generator, which jams the packing with soft particles (fewer
+    /// steps per rearrangement) and then stiffens them back to f = 1.
+    void set_modulus_scale(double f);
+    double modulus_scale() const { return modulus_scale_; }
+    /// Largest particle speed [m/s].
+    double max_speed() const;
+    /// Turns friction on or off (generation); restores the scene's values when false.
+    void set_friction_override(bool frictionless);
+    /// Affine axial contraction of the particle positions about z = z0,
+    /// z -> z0 + (1 + strain)(z - z0) (the homogeneous part of a contracting
+    /// boundary; used by the specimen generator).
+    void apply_axial_strain(double z0, double strain);
+    /// Forces a neighbour-list rebuild at the next step.
+    void invalidate_neighbours() { must_rebuild_ = true; }
+
+    /// Everything that evolves: particles, contact lists with their history,
+    /// walls, neighbour-list reference state, counters, time, temperature.
+    /// A copy taken before a trial step and restored to reject it (iterated
+    /// coupling), or written to a checkpoint. The laws and parameters are not
+    /// state: they come from the scene.
+    struct State
+    {
+      ParticleStore                     particles;
+      PairContacts                      pairs;
+      std::array<WallContacts, n_walls> wall;
+      std::vector<std::uint32_t>        incidence_start, incidence;
+      std::vector<std::int32_t>         wall_slot;
+      WallReactions                     reactions;
+      DemCounters                       counters;
+      DieWalls                          walls, walls_ref;
+      std::vector<double>               x_ref, y_ref, z_ref;
+      double scale_ref = 1.0, max_disp2 = 0.0;
+      bool   must_rebuild = true;
+      double temperature = 0.0, time = 0.0, gravity = 0.0, modulus_scale = 1.0;
+      double background_damping_time = 0.0;
+      /// Every member (save/restore and checkpoints use this one list).
+      auto tie()
+      {
+        return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
+                        counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
+                        must_rebuild, time, gravity, modulus_scale, background_damping_time,
+                        temperature);
+      }
+    };
+    State save_state() const;
+    void  restore_state(const State &s);
+
+  private:
+    auto state_members(); ///< std::tie of the members a State holds (dem_system.cc)
+    void rebuild_neighbours();
+    bool needs_rebuild() const;
+    template <bool Sintering, bool Scatter>
+    void compute_pair_forces(double dt);
+    void compute_wall_forces(double dt);
+    void add_wall_forces();
+    void gather_forces();
+    void integrate(double dt);
+
+    ParticleStore  particles_;
+    material::PowderMaterial material_;
+    DemParameters  parameters_;
+    DieWalls       walls_;
+    PairContacts   pairs_;
+    std::array<WallContacts, n_walls> wall_;
+    /// Per particle: offsets into incidence_ (CSR); incidence entries are
+    /// 2*pair + side (side 1: the particle is j).
+    std::vector<std::uint32_t> incidence_start_, incidence_;
+    /// Per particle and wall: slot in wall_[w] or -1.
+    std::vector<std::int32_t> wall_slot_;
+    WallReactions reactions_;
+    DemCounters   counters_;
+
+    // laws composed once
+    CoulombFriction  pair_friction_;
+    std::array<CoulombFriction, n_walls> wall_friction_;
+    std::unique_ptr<MaxwellSintering> maxwell_; ///< null when no sintering can occur
+
+    // state at the last neighbour build
+    std::vector<double> x_ref_, y_ref_, z_ref_;
+    double              scale_ref_ = 1.0;
+    DieWalls            walls_ref_;
+    double              max_r0_     = 0.0;
+    double              min_r0_     = 0.0;
+    double              max_inv_mass_ = 0.0;
+    double              max_disp2_  = 0.0; ///< since the last build, from the integrator
+    bool                must_rebuild_ = true;
+
+    // temperature-dependent globals
+    double temperature_      = 293.15;
+    double radius_scale_     = 1.0;
+    double sqrt_scale_       = 1.0;
+    double E_star_pp_        = 0.0, G_star_pp_ = 0.0;
+    std::array<double, n_walls> E_star_w_{}, G_star_w_{};
+    double D_eff_            = 0.0;
+    bool   diffusion_active_ = false;
+    double gravity_          = 0.0;
+    double modulus_scale_    = 1.0;
+    double time_             = 0.0;
+    int    threads_          = 1;
+  };
+} // namespace hotpress::dem

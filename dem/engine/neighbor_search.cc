@@ -1,0 +1,219 @@
+// Neighbour search of DemSystem: a cell grid with a skin (Verlet list).
+//
+// Polydisperse trick: each pair is found from its larger particle only
+// (ties broken by index), which scans the cells within 2 r_i + skin of its
+// centre. Small particles, the many, scan few cells; the few large ones scan
+// more. Pairs are stored sorted by (i, j), i < j, so history moves from the
+// old list to the new one by a merge.
+
+#include "dem/engine/dem_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hotpress::dem
+{
+  namespace
+  {
+    inline std::uint64_t pair_key(const std::uint32_t a, const std::uint32_t b)
+    {
+      return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+    }
+
+    /// Cell-grid search: all pairs with d < r_a + r_b + skin, sorted keys.
+    std::vector<std::uint64_t> find_pairs(const ParticleStore &P, const double skin)
+    {
+      const std::size_t n = P.size();
+      double xmin = INFINITY, ymin = INFINITY, zmin = INFINITY;
+      double xmax = -INFINITY, ymax = -INFINITY, zmax = -INFINITY, rmean = 0.0;
+      for (std::size_t p = 0; p < n; ++p)
+        {
+          if (!std::isfinite(P.x[p]) || !std::isfinite(P.y[p]) || !std::isfinite(P.z[p]))
+            throw std::runtime_error("neighbour search: particle " + std::to_string(P.id[p]) +
+                                     " has a non-finite position (the run became unstable; "
+                                     "reduce the time-step safety factor)");
+          xmin = std::min(xmin, P.x[p]), xmax = std::max(xmax, P.x[p]);
+          ymin = std::min(ymin, P.y[p]), ymax = std::max(ymax, P.y[p]);
+          zmin = std::min(zmin, P.z[p]), zmax = std::max(zmax, P.z[p]);
+          rmean += P.r[p];
+        }
+      rmean /= static_cast<double>(n);
+      double h = 2.0 * rmean + skin;
+      // keep the grid bounded even if particles fly apart
+      const double extent = std::max({xmax - xmin, ymax - ymin, zmax - zmin});
+      const double max_cells_per_dim = 256.0;
+      h = std::max(h, extent / max_cells_per_dim);
+      const int nx = std::max(1, int((xmax - xmin) / h) + 1);
+      const int ny = std::max(1, int((ymax - ymin) / h) + 1);
+      const int nz = std::max(1, int((zmax - zmin) / h) + 1);
+      const std::size_t n_cells = std::size_t(nx) * ny * nz;
+
+      std::vector<int> cell_of(n);
+      std::vector<std::uint32_t> start(n_cells + 1, 0), items(n);
+      auto cell_index = [&](int cx, int cy, int cz) { return (std::size_t(cz) * ny + cy) * nx + cx; };
+      std::vector<int> cx(n), cy(n), cz(n);
+      for (std::size_t p = 0; p < n; ++p)
+        {
+          cx[p] = std::min(nx - 1, int((P.x[p] - xmin) / h));
+          cy[p] = std::min(ny - 1, int((P.y[p] - ymin) / h));
+          cz[p] = std::min(nz - 1, int((P.z[p] - zmin) / h));
+          cell_of[p] = int(cell_index(cx[p], cy[p], cz[p]));
+          ++start[cell_of[p] + 1];
+        }
+      for (std::size_t c = 0; c < n_cells; ++c)
+        start[c + 1] += start[c];
+      {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t p = 0; p < n; ++p)
+          items[fill[cell_of[p]]++] = std::uint32_t(p);
+      }
+
+      std::vector<std::uint64_t> keys;
+      keys.reserve(8 * n);
+      for (std::size_t a = 0; a < n; ++a)
+        {
+          const double ra = P.r[a];
+          const int    m  = int(std::ceil((2.0 * ra + skin) / h));
+          for (int kz = std::max(0, cz[a] - m); kz <= std::min(nz - 1, cz[a] + m); ++kz)
+            for (int ky = std::max(0, cy[a] - m); ky <= std::min(ny - 1, cy[a] + m); ++ky)
+              for (int kx = std::max(0, cx[a] - m); kx <= std::min(nx - 1, cx[a] + m); ++kx)
+                {
+                  const std::size_t c = cell_index(kx, ky, kz);
+                  for (std::uint32_t e = start[c]; e < start[c + 1]; ++e)
+                    {
+                      const std::uint32_t b = items[e];
+                      const double        rb = P.r[b];
+                      // the pair belongs to its larger particle (ties: lower index)
+                      if (b == a || rb > ra || (rb == ra && b < a))
+                        continue;
+                      const double dx = P.x[b] - P.x[a], dy = P.y[b] - P.y[a],
+                                   dz = P.z[b] - P.z[a];
+                      const double cut = ra + rb + skin;
+                      if (dx * dx + dy * dy + dz * dz < cut * cut)
+                        keys.push_back(pair_key(std::uint32_t(a), b));
+                    }
+                }
+        }
+      std::sort(keys.begin(), keys.end());
+      return keys;
+    }
+  } // namespace
+
+  void DemSystem::rebuild_neighbours()
+  {
+    const ParticleStore &Pp   = particles_;
+    const std::size_t    n    = Pp.size();
+    const double         skin = parameters_.integration.skin;
+    // the sintering state exists once diffusion has been active (also when the
+    // run starts hot: set_temperature() then met an empty pair list)
+    const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
+
+    // --- particle pairs, history carried over by merging the sorted lists ---
+    const std::vector<std::uint64_t> keys = find_pairs(Pp, skin);
+    PairContacts old = std::move(pairs_);
+    PairContacts &P  = pairs_;
+    P = PairContacts{};
+    const std::size_t m = keys.size();
+    P.i.resize(m), P.j.resize(m), P.sqrt_R0.resize(m), P.m_star.resize(m);
+    P.sx.assign(m, 0.0), P.sy.assign(m, 0.0), P.sz.assign(m, 0.0), P.flags.assign(m, 0);
+    if (sintering_state)
+      P.maxwell.assign(m, MaxwellState{});
+    for (auto *v : {&P.fx, &P.fy, &P.fz, &P.cx, &P.cy, &P.cz, &P.li, &P.lj, &P.fn})
+      v->assign(m, 0.0);
+    std::size_t o = 0;
+    for (std::size_t k = 0; k < m; ++k)
+      {
+        const auto i = std::uint32_t(keys[k] >> 32), j = std::uint32_t(keys[k] & 0xffffffffu);
+        P.i[k] = i, P.j[k] = j;
+        const double r0i = Pp.r0[i], r0j = Pp.r0[j];
+        P.sqrt_R0[k] = std::sqrt(r0i * r0j / (r0i + r0j));
+        P.m_star[k]  = 1.0 / (Pp.inv_mass[i] + Pp.inv_mass[j]);
+        // advance through old pairs that disappeared (bonded ones count as broken)
+        while (o < old.size() && pair_key(old.i[o], old.j[o]) < keys[k])
+          {
+            if (old.flags[o] & PairContacts::bonded)
+              ++counters_.bonds_broken;
+            ++o;
+          }
+        if (o < old.size() && pair_key(old.i[o], old.j[o]) == keys[k])
+          {
+            P.sx[k] = old.sx[o], P.sy[k] = old.sy[o], P.sz[k] = old.sz[o];
+            P.flags[k] = old.flags[o];
+            if (sintering_state && !old.maxwell.empty())
+              P.maxwell[k] = old.maxwell[o];
+            P.fx[k] = old.fx[o], P.fy[k] = old.fy[o], P.fz[k] = old.fz[o], P.fn[k] = old.fn[o];
+            ++o;
+          }
+      }
+    for (; o < old.size(); ++o)
+      if (old.flags[o] & PairContacts::bonded)
+        ++counters_.bonds_broken;
+
+    // --- incidence (CSR): each particle's contacts in increasing pair order ---
+    incidence_start_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < m; ++k)
+      ++incidence_start_[P.i[k] + 1], ++incidence_start_[P.j[k] + 1];
+    for (std::size_t p = 0; p < n; ++p)
+      incidence_start_[p + 1] += incidence_start_[p];
+    incidence_.resize(2 * m);
+    {
+      std::vector<std::uint32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
+      for (std::size_t k = 0; k < m; ++k)
+        {
+          incidence_[fill[P.i[k]]++] = std::uint32_t(2 * k);
+          incidence_[fill[P.j[k]]++] = std::uint32_t(2 * k + 1);
+        }
+    }
+
+    // --- wall candidates: particles within the skin of each wall ---
+    wall_slot_.assign(n_walls * n, -1);
+    for (unsigned w = 0; w < n_walls; ++w)
+      {
+        WallContacts  old_w = std::move(wall_[w]);
+        WallContacts &C     = wall_[w];
+        C                   = WallContacts{};
+        if (!walls_.present[w])
+          continue;
+        for (std::size_t p = 0; p < n; ++p)
+          {
+            double gap;
+            if (w == die_wall)
+              gap = walls_.radius - (std::sqrt(Pp.x[p] * Pp.x[p] + Pp.y[p] * Pp.y[p]) + Pp.r[p]);
+            else if (w == bottom_punch)
+              gap = (Pp.z[p] - Pp.r[p]) - walls_.z_bottom;
+            else
+              gap = walls_.z_top - (Pp.z[p] + Pp.r[p]);
+            if (gap < skin)
+              C.p.push_back(std::uint32_t(p));
+          }
+        const std::size_t mw = C.size();
+        C.sx.assign(mw, 0.0), C.sy.assign(mw, 0.0), C.sz.assign(mw, 0.0);
+        C.touching.assign(mw, 0);
+        for (auto *v : {&C.fx, &C.fy, &C.fz, &C.tx, &C.ty, &C.tz, &C.fn, &C.kn, &C.ft_axial})
+          v->assign(mw, 0.0);
+        std::size_t q = 0;
+        for (std::size_t k = 0; k < mw; ++k)
+          {
+            wall_slot_[n_walls * C.p[k] + w] = std::int32_t(k);
+            while (q < old_w.size() && old_w.p[q] < C.p[k])
+              ++q;
+            if (q < old_w.size() && old_w.p[q] == C.p[k])
+              {
+                C.sx[k] = old_w.sx[q], C.sy[k] = old_w.sy[q], C.sz[k] = old_w.sz[q];
+                C.touching[k] = old_w.touching[q];
+                C.fn[k] = old_w.fn[q], C.kn[k] = old_w.kn[q];
+              }
+          }
+      }
+
+    x_ref_      = Pp.x;
+    y_ref_      = Pp.y;
+    z_ref_      = Pp.z;
+    scale_ref_  = radius_scale_;
+    walls_ref_  = walls_;
+    max_disp2_  = 0.0;
+    must_rebuild_ = false;
+    ++counters_.rebuilds;
+  }
+} // namespace hotpress::dem

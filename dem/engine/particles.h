@@ -1,0 +1,45 @@
+#pragma once
+// Particle store: structure of arrays (ARCHITECTURE.md 5). Radii are kept
+// twice: r0, the reference radius at T0, and r = r0 (1 + alpha (T - T0)),
+// recomputed from r0 whenever the temperature changes (never compounded).
+// Masses are the real masses (used for density); the integrator uses the
+// mass-scaled inverse masses (MODEL.md 6).
+
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+namespace hotpress::dem
+{
+  struct ParticleStore
+  {
+    std::vector<double> x, y, z;    ///< centre [m]
+    std::vector<double> vx, vy, vz; ///< velocity [m/s]
+    std::vector<double> wx, wy, wz; ///< angular velocity [rad/s]
+    std::vector<double> fx, fy, fz; ///< last total force [N]
+    std::vector<double> tx, ty, tz; ///< last total torque [N m]
+    std::vector<double> r0;         ///< reference radius at T0 [m]
+    std::vector<double> r;          ///< current radius [m]
+    std::vector<double> mass;       ///< real mass [kg]
+    std::vector<double> inv_mass;   ///< 1/(beta m) [1/kg]
+    std::vector<double> inv_inertia;///< 1/(beta (2/5) m r0^2) [1/(kg m^2)]
+    std::vector<std::uint32_t> id;  ///< index in the specimen file
+    /// Every member, for checkpoints (run/checkpoint.h).
+    auto tie()
+    {
+      return std::tie(x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, r0, r, mass, inv_mass,
+                      inv_inertia, id);
+    }
+
+    std::size_t size() const { return x.size(); }
+
+    /// Appends a particle at rest.
+    void add(double px, double py, double pz, double radius0, double density, double mass_scaling,
+             std::uint32_t identifier);
+    /// Reorders all arrays by @p order (new index k holds old order[k]).
+    void permute(const std::vector<std::uint32_t> &order);
+    /// Sets the mass scaling factor beta (inverse masses and inertias).
+    void set_mass_scaling(double beta);
+    double total_mass() const;
+  };
+} // namespace hotpress::dem

@@ -1,0 +1,220 @@
+#pragma once
+// The scene: a parameter file (deal.II ParameterHandler .prm) that says what
+// is simulated, in a process engineer's units (degC, MPa, min, um), and
+// decides which modules run. One struct per subsection, each with a
+// declare()/parse() pair; everything inside is SI.
+//
+//   subsection Run             mode (dem | coupled | tooling), title, threads
+//   subsection Specimen        where the particles come from (file, generated,
+//                              two particles, one particle)
+//   subsection Process         the schedule: T(t), p(t) (process_schedule.h)
+//   subsection Powder          NiAl properties, 'derived' from physics by default
+//   subsection Contact         Kelvin-Voigt law: damping, friction
+//   subsection Sintering       Maxwell law options
+//   subsection Die             rigid-die bore expansion, wall friction/elasticity
+//   subsection Time integration  mass scaling, time-step safety factor, skin
+//   subsection Pressure control  the upper-punch servo
+//   subsection Tooling         the deal.II die/punch model (fem/tooling_parameters.h)
+//   subsection Coupling        exchange interval, staggered or iterated
+//   subsection Output          what is written and how often
+//   subsection Measured data   a measurement to compare with
+
+#include "coupling/process_schedule.h"
+#include "dem/engine/dem_parameters.h"
+#include "dem/engine/pressure_servo.h"
+#include "dem/specimen/size_distribution.h"
+#include "dem/specimen/specimen_generator.h"
+#include "fem/tooling_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hotpress::scene
+{
+  /// A user input error: the message names the file, the entry, the value
+  /// and what is allowed. Thrown before anything is written.
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  enum class RunMode
+  {
+    dem,     ///< particles in a rigid die (no FEM)
+    coupled, ///< particles with the deal.II tooling model
+    tooling  ///< the tooling alone under a prescribed history (no particles)
+  };
+
+  struct RunParameters
+  {
+    std::string   title;
+    RunMode       mode    = RunMode::dem;
+    int           threads = 0;
+    std::uint64_t seed    = 1;
+    double        stop_time = 0.0; ///< [s]; 0: the whole process
+    static void   declare(dealii::ParameterHandler &prm);
+    void          parse(const dealii::ParameterHandler &prm);
+  };
+
+  enum class SpecimenSource
+  {
+    file,
+    generate,
+    two_particles,
+    single_particle
+  };
+
+  enum class DistributionKind
+  {
+    log_normal,
+    number_table,
+    volume_table
+  };
+
+  struct SpecimenParameters
+  {
+    SpecimenSource source = SpecimenSource::file;
+    std::string    file;               ///< resolved path of the specimen file
+    dem::GeneratorParameters generation;
+    DistributionKind distribution = DistributionKind::log_normal;
+    double median_diameter   = 3.35e-6, sigma_ln = 0.6;
+    double minimum_diameter  = 1.5e-6, maximum_diameter = 19.5e-6;
+    std::string table_file;            ///< resolved path of a size table
+    double particle_diameter = 5.0e-6; ///< two/single particle scenes [m]
+    double initial_overlap   = 0.0;    ///< two-particle scene [m]
+    static void declare(dealii::ParameterHandler &prm);
+    void parse(const dealii::ParameterHandler &prm, const std::string &scene_directory);
+    /// The size distribution the generator samples.
+    dem::SizeDistribution size_distribution() const;
+  };
+
+  struct ProcessParameters
+  {
+    coupling::ScheduleParameters schedule;
+    static void        declare(dealii::ParameterHandler &prm);
+    void               parse(const dealii::ParameterHandler &prm);
+  };
+
+  struct PowderParameters
+  {
+    material::PowderMaterial material;
+    /// Which values were derived from physics (for the summary).
+    std::vector<std::string> derived;
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(const dealii::ParameterHandler &prm);
+  };
+
+  /// Contact, Sintering, Time integration and Pressure control subsections,
+  /// mapped onto the DEM engine's parameter structs.
+  struct DemSectionParameters
+  {
+    dem::DemParameters              dem;
+    dem::PressureServoParameters    servo;
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(const dealii::ParameterHandler &prm);
+  };
+
+  enum class BoreExpansion
+  {
+    graphite, ///< the mean CTE table of Tooling/Graphite
+    constant, ///< a constant CTE
+    none      ///< a die that does not expand
+  };
+
+  struct DieParameters
+  {
+    BoreExpansion bore_expansion = BoreExpansion::graphite;
+    double        bore_cte       = 3.0e-6; ///< [1/K] when constant
+    /// Tooling-only runs: radial stress on the bore as a fraction of the
+    /// axial stress (the lateral stress ratio of a powder, K0).
+    double        tooling_radial_stress_ratio = 0.5;
+    static void   declare(dealii::ParameterHandler &prm);
+    /// Also fills the wall materials of @p dem.
+    void parse(const dealii::ParameterHandler &prm, dem::DemParameters &dem);
+  };
+
+  enum class CouplingScheme
+  {
+    staggered,
+    iterated
+  };
+
+  struct CouplingParameters
+  {
+    CouplingScheme scheme          = CouplingScheme::staggered;
+    double         interval        = 30.0;  ///< exchange interval [s]
+    double         tolerance       = 1e-6;  ///< interface residual (bore strain) [-]
+    unsigned       max_iterations  = 20;
+    unsigned       anderson_depth  = 3;
+    double         real_compact_height = 5e-3; ///< H_real0 [m] (= Tooling/Geometry)
+    static void    declare(dealii::ParameterHandler &prm);
+    void           parse(const dealii::ParameterHandler &prm);
+  };
+
+  struct OutputParameters
+  {
+    double history_interval    = 30.0;  ///< [s]
+    bool   vtk                 = false;
+    double vtk_interval        = 600.0; ///< [s]
+    bool   vtk_contacts        = true;
+    bool   vtk_velocity = true, vtk_force = true, vtk_stress = true; ///< particle arrays written
+    bool   vtk_particle_contacts = true, vtk_neck_ratio = true;
+    bool   plots               = true;
+    double progress_interval   = 5.0;   ///< wall-clock [s] between progress lines
+    double checkpoint_interval = 0.0;   ///< simulated [s]; 0: off
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(const dealii::ParameterHandler &prm);
+  };
+
+  struct MeasuredDataParameters
+  {
+    std::string file; ///< resolved path, empty: none
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(const dealii::ParameterHandler &prm, const std::string &scene_directory);
+  };
+
+  struct Scene
+  {
+    std::string            file;      ///< the scene file as given
+    std::string            directory; ///< its directory (relative paths resolve here)
+    RunParameters          run;
+    SpecimenParameters     specimen;
+    ProcessParameters      process;
+    PowderParameters       powder;
+    DemSectionParameters   dem;
+    DieParameters          die;
+    fem::ToolingParameters tooling;
+    CouplingParameters     coupling;
+    OutputParameters       output;
+    MeasuredDataParameters measured;
+    std::string            prm_as_run;  ///< the full scene, overrides applied (PRM)
+    std::string            json_as_run; ///< the same as JSON
+
+    bool needs_particles() const { return run.mode != RunMode::tooling; }
+    bool needs_tooling() const { return run.mode != RunMode::dem; }
+    /// Whether any contact can ever sinter (decides if sintering state is built).
+    bool can_sinter() const;
+  };
+
+  /// Declares every subsection (also used by 'hotpress params').
+  void declare_scene(dealii::ParameterHandler &prm);
+
+  /// Reads, validates and converts a scene file; each override is
+  /// "Subsection/Sub/entry=value" and goes through the same validation.
+  /// Throws InputError with one clear message.
+  Scene load_scene(const std::string &filename, const std::vector<std::string> &overrides = {});
+
+  /// Splits "A/B/entry [a/b]=value" into path, entry and value ('/' inside
+  /// brackets belongs to the entry name). Throws InputError.
+  struct Override
+  {
+    std::vector<std::string> path;
+    std::string              entry, value;
+  };
+  Override parse_override(const std::string &text);
+} // namespace hotpress::scene

@@ -1,0 +1,350 @@
+// Unit tests of the DEM engine: the laws wired into the pair and wall loops,
+// integration, neighbour search, symmetry and threads.
+
+#include "dem/engine/dem_system.h"
+#include "dem/contact/hertz_normal.h"
+#include "dem/engine/measurements.h"
+#include "dem/contact/normal_damping.h"
+#include "dem/specimen/random.h"
+#include "dem_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+using namespace hotpress;
+using namespace hotpress::dem;
+using namespace hotpress::dem::testing;
+
+namespace
+{
+  /// Head-on collision of two equal spheres; returns the restitution coefficient.
+  double simulate_restitution(const double xi, const double v0, const double dt_factor = 0.02)
+  {
+    const double r = 2.5e-6;
+    DemParameters p = frictionless_undamped();
+    p.contact.damping_ratio = xi;
+    DemSystem s(make_specimen({{0, 0, 0, r}, {2 * r + 1e-9, 0, 0, r}}), material::PowderMaterial{}, p);
+    auto &P = s.particles_mutable();
+    P.vx[0] = v0, P.vx[1] = -v0;
+    // time step well below the contact time at this impact speed
+    const double m     = 1.0 / P.inv_mass[0];
+    const double E     = s.pair_modulus();
+    const double R     = r / 2;
+    const double mstar = m / 2;
+    const double K     = 4.0 / 3.0 * E * std::sqrt(R);
+    const double t_c   = 3.21 * std::pow(mstar * mstar / (K * K * 2 * v0), 0.2); // Hertz contact time
+    const double dt    = dt_factor * t_c;
+    bool touched = false;
+    for (int n = 0; n < 200000; ++n)
+      {
+        s.step(dt);
+        const double gap = P.x[1] - P.x[0] - 2 * r;
+        if (gap < 0)
+          touched = true;
+        if (touched && gap > 1e-9)
+          break;
+      }
+    EXPECT_TRUE(touched);
+    return (P.vx[1] - P.vx[0]) / (2 * v0);
+  }
+
+  /// The same collision integrated independently (RK4, 1-D, fine step).
+  double reference_restitution(const double xi, const double v0)
+  {
+    const material::PowderMaterial mat;
+    const double r = 2.5e-6, beta = 1e17;
+    const double m = mat.theoretical_density * 4.0 / 3.0 * M_PI * r * r * r * beta;
+    const double T0 = mat.reference_temperature;
+    const double E  = effective_modulus(mat.E(T0), mat.nu(T0), mat.E(T0), mat.nu(T0));
+    const double mstar = m / 2, R = r / 2;
+    auto force = [&](double d, double v) {
+      if (d <= 0)
+        return 0.0;
+      const double k = 2 * E * std::sqrt(R * d);
+      return std::max(2.0 / 3.0 * k * d + 2 * xi * std::sqrt(mstar * k) * v, 0.0);
+    };
+    double d = 0.0, v = 2 * v0; // overlap and its rate
+    const double K = 4.0 / 3.0 * E * std::sqrt(R);
+    const double dt = 1e-4 * std::pow(mstar * mstar / (K * K * 2 * v0), 0.2);
+    for (int n = 0; n < 10000000 && d >= 0.0; ++n)
+      {
+        auto acc = [&](double dd, double vv) { return -force(dd, vv) / mstar; };
+        const double k1d = v, k1v = acc(d, v);
+        const double k2d = v + 0.5 * dt * k1v, k2v = acc(d + 0.5 * dt * k1d, v + 0.5 * dt * k1v);
+        const double k3d = v + 0.5 * dt * k2v, k3v = acc(d + 0.5 * dt * k2d, v + 0.5 * dt * k2v);
+        const double k4d = v + dt * k3v, k4v = acc(d + dt * k3d, v + dt * k3v);
+        d += dt / 6 * (k1d + 2 * k2d + 2 * k3d + k4d);
+        v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        if (d > 0 && force(d, v) == 0.0 && v < 0)
+          break; // separated (no tension)
+      }
+    return -v / (2 * v0);
+  }
+
+  /// A jittered cubic lattice of n^3 spheres of radius 1.4..1.6 um, spacing
+  /// 3 um, so neighbours overlap by up to ~0.1 um (a compressed cluster).
+  std::vector<Ball> compressed_cluster(const int n, const std::uint64_t seed)
+  {
+    Random            rng(seed);
+    std::vector<Ball> balls;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int c = 0; c < n; ++c)
+          balls.push_back({3e-6 * a + 2e-8 * rng.uniform(), 3e-6 * b + 2e-8 * rng.uniform(),
+                           3e-6 * c + 2e-8 * rng.uniform(), 1.5e-6 + 2e-8 * rng.uniform()});
+    return balls;
+  }
+
+} // namespace
+
+TEST(DemSystem, StaticPairForceIsHertzAndOpposite)
+{
+  const double r1 = 2e-6, r2 = 3e-6, delta = 2e-8;
+  DemSystem    s(make_specimen({{0, 0, 0, r1}, {0.6 * (r1 + r2 - delta), 0.8 * (r1 + r2 - delta), 0, r2}}),
+                 material::PowderMaterial{}, frictionless_undamped());
+  s.step(1e-12);
+  const auto  &P      = s.particles();
+  const double R_star = r1 * r2 / (r1 + r2);
+  const double F      = HertzNormal::force(s.pair_modulus(), R_star, delta);
+  // the particle order is spatial: find which is which by radius
+  const int a = P.r0[0] == r1 ? 0 : 1, b = 1 - a;
+  EXPECT_NEAR(P.fx[a], -0.6 * F, 1e-6 * F);
+  EXPECT_NEAR(P.fy[a], -0.8 * F, 1e-6 * F);
+  EXPECT_NEAR(P.fx[b], 0.6 * F, 1e-6 * F);
+  EXPECT_DOUBLE_EQ(P.fx[a] + P.fx[b], 0.0);
+  EXPECT_DOUBLE_EQ(P.fy[a] + P.fy[b], 0.0);
+}
+
+TEST(DemSystem, RestitutionFollowsDampingRatioIndependentOfSpeed)
+{
+  double e_prev = 0.0;
+  for (const double e_nominal : {0.3, 0.5, 0.7, 0.9})
+    {
+      // the damping ratio whose unclamped Hertz law restitutes exactly e_nominal
+      const double xi    = NormalDamping::damping_ratio_for_restitution(e_nominal);
+      // impact speeds of quasi-static DEM with beta = 1e17 (overlaps 1e-3 .. 3e-2 r)
+      const double e_ref = reference_restitution(xi, 1e-9);
+      const double e1    = simulate_restitution(xi, 1e-9);
+      const double e2    = simulate_restitution(xi, 1e-7);
+      EXPECT_NEAR(e1, e_ref, 0.005) << "against the independent RK4 solution, xi = " << xi;
+      EXPECT_NEAR(e2, e1, 0.005) << "restitution must not depend on the impact speed";
+      // no tension: the attractive tail of the unclamped law is cut, so e rises a little
+      EXPECT_GE(e1, e_nominal - 0.005);
+      EXPECT_LT(e1, e_nominal + 0.1);
+      EXPECT_GT(e1, e_prev) << "restitution must rise as damping falls";
+      e_prev = e1;
+    }
+  EXPECT_NEAR(simulate_restitution(0.0, 1e-8), 1.0, 1e-3);
+}
+
+TEST(DemSystem, EnergyDriftIsBoundedWithoutDampingOrFriction)
+{
+  // a compressed cluster released in free space, elastic contacts only
+  const std::vector<Ball> balls = compressed_cluster(4, 7);
+  DemSystem    s(make_specimen(balls), material::PowderMaterial{}, frictionless_undamped());
+  s.step(1e-6);
+  const double E0 = total_energy(s);
+  ASSERT_GT(E0, 0.0);
+  double emax = E0, emin = E0;
+  for (int n = 0; n < 4000; ++n)
+    {
+      s.step(0.5 * s.stable_time_step());
+      if (n % 50 == 0)
+        {
+          const double E = total_energy(s);
+          emax = std::max(emax, E), emin = std::min(emin, E);
+        }
+    }
+  EXPECT_LT((emax - emin) / E0, 0.02);
+}
+
+TEST(DemSystem, MomentumIsConservedWithFrictionAndDamping)
+{
+  Random                  rng(11);
+  const std::vector<Ball> balls = compressed_cluster(4, 11);
+  DemParameters p;
+  p.sintering.enabled = false;
+  DemSystem s(make_specimen(balls), material::PowderMaterial{}, p);
+  auto     &P = s.particles_mutable();
+  for (std::size_t k = 0; k < P.size(); ++k)
+    P.vx[k] = 1e-8 * (rng.uniform() - 0.5), P.wz[k] = 1e-3 * (rng.uniform() - 0.5);
+  auto momentum = [&]() {
+    std::array<double, 6> L{};
+    for (std::size_t k = 0; k < P.size(); ++k)
+      {
+        const double m = 1 / P.inv_mass[k], I = 1 / P.inv_inertia[k];
+        L[0] += m * P.vx[k], L[1] += m * P.vy[k], L[2] += m * P.vz[k];
+        // angular momentum about the origin: r x m v + I w
+        L[3] += m * (P.y[k] * P.vz[k] - P.z[k] * P.vy[k]) + I * P.wx[k];
+        L[4] += m * (P.z[k] * P.vx[k] - P.x[k] * P.vz[k]) + I * P.wy[k];
+        L[5] += m * (P.x[k] * P.vy[k] - P.y[k] * P.vx[k]) + I * P.wz[k];
+      }
+    return L;
+  };
+  const auto L0 = momentum();
+  double     scale_p = 0, scale_l = 0;
+  for (std::size_t k = 0; k < P.size(); ++k)
+    scale_p += std::fabs(P.vx[k] / P.inv_mass[k]), scale_l += std::fabs(P.wz[k] / P.inv_inertia[k]);
+  for (int n = 0; n < 500; ++n)
+    s.step(s.stable_time_step());
+  const auto L1 = momentum();
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(L1[c], L0[c], 1e-10 * scale_p) << "linear momentum " << c;
+  // angular momentum: the leap-frog offsets r and v by half a step; loose bound
+  EXPECT_NEAR(L1[5], L0[5], 1e-3 * (scale_l + scale_p * 12e-6));
+}
+
+TEST(DemSystem, NeighbourListEqualsBruteForce)
+{
+  Random            rng(3);
+  std::vector<Ball> balls;
+  for (int k = 0; k < 400; ++k)
+    {
+      const double u = rng.uniform();
+      const double r = 0.75e-6 * std::exp(2.5 * u * u * u); // 0.75 .. 9.1 um
+      balls.push_back({40e-6 * rng.uniform(), 40e-6 * rng.uniform(), 60e-6 * rng.uniform(), r});
+    }
+  DemParameters p = frictionless_undamped();
+  DemSystem     s(make_specimen(balls), material::PowderMaterial{}, p);
+  s.step(1e-12); // builds the list
+  const auto &P    = s.particles();
+  const double skin = p.integration.skin;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> brute, listed;
+  for (std::uint32_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t j = i + 1; j < P.size(); ++j)
+      {
+        const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
+        if (std::sqrt(dx * dx + dy * dy + dz * dz) < P.r[i] + P.r[j] + skin)
+          brute.insert({i, j});
+      }
+  for (std::size_t k = 0; k < s.pairs().size(); ++k)
+    listed.insert({s.pairs().i[k], s.pairs().j[k]});
+  EXPECT_EQ(listed, brute);
+  EXPECT_GT(brute.size(), 100u);
+}
+
+TEST(DemSystem, WallContactEqualsPairContactWithInfinitePartner)
+{
+  // a particle pressed onto the lower punch, against the same particle
+  // pressed onto a sphere a million times larger (and as stiff as the wall)
+  const double r = 2e-6, delta = 1e-8;
+  DemParameters p = frictionless_undamped();
+  p.punch.youngs_modulus = p.die_wall.youngs_modulus = 183e9; // same material
+  p.punch.poisson_ratio = p.die_wall.poisson_ratio = material::PowderMaterial{}.nu(293.15);
+  DemSystem wall(make_specimen({{0, 0, r - delta, r}}, 1.0, 0.0, 1.0), material::PowderMaterial{}, p);
+  wall.walls().present = {{false, true, false}};
+  wall.invalidate_neighbours();
+  wall.step(1e-12);
+  const double R_big = 1e6 * r;
+  DemSystem    pair(make_specimen({{0, 0, r - delta, r}, {0, 0, -R_big, R_big}}), material::PowderMaterial{}, p);
+  pair.step(1e-12);
+  const auto &Pw = wall.particles();
+  const auto &Pp = pair.particles();
+  const int   small = Pp.r0[0] == r ? 0 : 1;
+  EXPECT_NEAR(Pw.fz[0], Pp.fz[small], 1e-5 * std::fabs(Pp.fz[small]));
+  EXPECT_NEAR(wall.reactions().normal_force[bottom_punch], Pw.fz[0], 1e-12 * Pw.fz[0]);
+  EXPECT_NEAR(Pw.fz[0], HertzNormal::force(wall.wall_modulus(bottom_punch), r, delta), 1e-9 * Pw.fz[0]);
+}
+
+TEST(DemSystem, ObliqueWallImpactGainsNoEnergy)
+{
+  for (const double mu : {0.0, 0.3, 1.0})
+    for (const double xi : {0.0, 0.3})
+      {
+        const double  r = 2e-6;
+        DemParameters p;
+        p.sintering.enabled              = false;
+        p.contact.damping_ratio          = xi;
+        p.contact.tangential_damping_ratio = xi;
+        p.punch.friction                 = mu;
+        DemSystem s(make_specimen({{0, 0, r + 1e-9, r}}, 1.0, 0.0, 1.0), material::PowderMaterial{}, p);
+        s.walls().present = {{false, true, false}};
+        s.invalidate_neighbours();
+        auto &P = s.particles_mutable();
+        P.vx[0] = 1e-8, P.vz[0] = -1e-8, P.wy[0] = 3e-3; // oblique with backspin
+        const double E0 = total_energy(s);
+        const double dt = 0.02 * s.stable_time_step();
+        bool touched = false;
+        for (int n = 0; n < 400000; ++n)
+          {
+            s.step(dt);
+            if (P.z[0] < r)
+              touched = true;
+            if (touched && P.z[0] > r + 1e-9)
+              break;
+          }
+        ASSERT_TRUE(touched);
+        const double E1 = total_energy(s);
+        EXPECT_LE(E1, E0 * (1 + 1e-3)) << "mu = " << mu << ", xi = " << xi;
+        EXPECT_GT(P.vz[0], 0.0);
+      }
+}
+
+TEST(DemSystem, ResultsDoNotDependOnTheThreadCount)
+{
+  Random            rng(5);
+  std::vector<Ball> balls;
+  for (int k = 0; k < 320; ++k)
+    balls.push_back({20e-6 * (rng.uniform() - 0.5), 20e-6 * (rng.uniform() - 0.5), 30e-6 * rng.uniform(),
+                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  std::vector<double> z1, z2;
+  for (int threads : {1, 2})
+    {
+      DemParameters p;
+      p.sintering.enabled   = false;
+      p.integration.threads = threads;
+      DemSystem s(make_specimen(balls, 18e-6, 0.0, 20e-6), material::PowderMaterial{}, p);
+      for (int n = 0; n < 300; ++n)
+        {
+          s.walls().v_top = -2e-8;
+          s.walls().z_top -= 2e-8 * 0.05;
+          s.step(0.05);
+        }
+      (threads == 1 ? z1 : z2) = s.particles().z;
+    }
+  ASSERT_EQ(z1.size(), z2.size());
+  for (std::size_t k = 0; k < z1.size(); ++k)
+    ASSERT_EQ(z1[k], z2[k]) << "particle " << k; // bitwise
+}
+
+TEST(DemSystem, RestoredStateContinuesBitwiseLikeTheOriginal)
+{
+  // the basis of the iterated coupling's trial and commit: save, run, restore,
+  // run again -> the same trajectory, bit for bit (also with sintering on)
+  Random            rng(7);
+  std::vector<Ball> balls;
+  for (int k = 0; k < 200; ++k)
+    balls.push_back({18e-6 * (rng.uniform() - 0.5), 18e-6 * (rng.uniform() - 0.5), 25e-6 * rng.uniform(),
+                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  DemParameters p;
+  p.integration.threads = 1;
+  DemSystem s(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+  auto advance = [&s](int n, double T) {
+    for (int k = 0; k < n; ++k)
+      {
+        s.set_temperature(T);
+        s.walls().v_top = -2e-8;
+        s.walls().z_top -= 2e-8 * 0.05;
+        s.step(0.05);
+      }
+  };
+  advance(100, 300.0);
+  const material::PowderMaterial m;
+  const double         hot = m.activation_temperature + 300.0;
+  advance(50, hot); // sintering state exists now
+  const DemSystem::State saved = s.save_state();
+  advance(100, hot);
+  const std::vector<double> z1 = s.particles().z, x1 = s.particles().x;
+  const auto                bonds1 = s.counters().bonds_formed;
+  s.restore_state(saved);
+  advance(100, hot);
+  EXPECT_EQ(s.counters().bonds_formed, bonds1);
+  EXPECT_GT(bonds1, 0u);
+  for (std::size_t k = 0; k < z1.size(); ++k)
+    {
+      ASSERT_EQ(s.particles().z[k], z1[k]) << "particle " << k; // bitwise
+      ASSERT_EQ(s.particles().x[k], x1[k]) << "particle " << k;
+    }
+}

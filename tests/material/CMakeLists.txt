@@ -1,0 +1,1 @@
+hotpress_add_gtest(test_material SOURCES test_niai_material.cc LIBS hotpress_material LABELS unit)
