@@ -1,6 +1,8 @@
 #pragma once
 // The one place where hotpress talks to deal.II's SUNDIALS wrappers
-// (ARCHITECTURE.md 12). deal.II 9.4's KINSOL and ARKode callbacks return int
+// (ARCHITECTURE.md 12): the KINSOL fixed point of the iterated coupling.
+// (The ARKode integrator that the two-particle test uses as its oracle is
+// test support: tests/support/ode_oracle.h.) deal.II 9.4's KINSOL callbacks return int
 // and do not catch exceptions; later releases changed both (void callbacks,
 // recoverable-error exceptions, SUNDIALS 7 contexts). Everything that depends
 // on that lives in sundials_adapter.cc; the interface below is plain C++ with
@@ -10,12 +12,11 @@
 //  * bad arguments: std::invalid_argument naming the argument;
 //  * an exception thrown by the user's function (G or f) is caught inside the
 //    SUNDIALS callback, the solver is stopped, and the same exception is
-//    rethrown from solve_fixed_point()/integrate_ode() (never unwinds through
-//    SUNDIALS' C frames);
+//    rethrown from solve_fixed_point() (never unwinds through SUNDIALS' C
+//    frames);
 //  * a SUNDIALS failure never ends in deal.II's Assert() abort (which the
 //    debug library would do): solve_fixed_point() reports converged = false
-//    with a message, integrate_ode() throws std::runtime_error with SUNDIALS'
-//    own message and the time reached.
+//    with a message.
 
 #include <functional>
 #include <string>
@@ -56,43 +57,4 @@ namespace hotpress::coupling
                                      double tolerance, unsigned max_iterations,
                                      unsigned anderson_depth);
 
-  // --- initial value problems: y' = f(t, y), ARKode ---------------------------
-
-  struct OdeSolution
-  {
-    std::vector<double>              times;  ///< the requested output times
-    std::vector<std::vector<double>> states; ///< y at each output time
-    unsigned long steps           = 0;       ///< ARKode internal steps taken
-    unsigned long rhs_evaluations = 0;       ///< calls of f (finite-difference products included)
-  };
-
-  /// f(t, y) -> ydot; ydot has the size of y on entry and must keep it.
-  using OdeRhs =
-    std::function<void(double t, const std::vector<double> &y, std::vector<double> &ydot)>;
-
-  /// Integrates y' = f(t, y), y(t0) = y0 with SUNDIALS ARKode (ARKStep) and
-  /// returns y at each of @p output_times (non-decreasing, in [t0, t1]; empty:
-  /// just t1). ARKode's stop time is set to each output time in turn, so the
-  /// integrator steps exactly onto it (its last step before is shortened): the
-  /// outputs are integrated states at exactly those times, neither
-  /// interpolated nor the nearest step. Integration ends at the last output
-  /// time (t1 bounds the interval).
-  ///
-  /// !stiff: explicit Runge-Kutta (ERK, order 5, Cash-Karp 6-4-5).
-  /// stiff:  diagonally implicit RK (order 5, ARK548L2SA ESDIRK, L-stable) with
-  ///         a Newton iteration whose linear systems (I - gamma J) are solved by
-  ///         SUNDIALS' GMRES with Jacobian-vector products J v taken by forward
-  ///         differences of f: Jacobian-free Newton-Krylov; f is all one gives.
-  ///
-  /// Local error control: WRMS norm of e_i / (rtol |y_i| + atol_i) <= 1.
-  OdeSolution integrate_ode(const std::vector<double> &y0, double t0, double t1,
-                            const std::vector<double> &output_times, const OdeRhs &f,
-                            double relative_tolerance, double absolute_tolerance,
-                            bool stiff);
-
-  /// As above with one absolute tolerance per component (size of y0).
-  OdeSolution integrate_ode(const std::vector<double> &y0, double t0, double t1,
-                            const std::vector<double> &output_times, const OdeRhs &f,
-                            double                     relative_tolerance,
-                            const std::vector<double> &absolute_tolerances, bool stiff);
 } // namespace hotpress::coupling

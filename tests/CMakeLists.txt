@@ -19,6 +19,7 @@ function(hotpress_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(params)
 add_subdirectory(material)

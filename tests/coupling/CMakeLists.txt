@@ -24,10 +24,11 @@ hotpress_add_gtest(test_process_sintering
   LABELS integration)
 
 # DEM two-particle sintering (inputs/two_particle_sintering.prm) against the
-# quasi-static Maxwell equations integrated independently with ARKode.
+# quasi-static Maxwell equations integrated independently with ARKode (the
+# test oracle of tests/support).
 hotpress_add_gtest(test_two_particle_reference
   SOURCES test_two_particle_reference.cc
-  LIBS hotpress_run
+  LIBS hotpress_run hotpress_test_support
   DEAL_II ON
   LABELS integration)
 
@@ -44,3 +45,11 @@ hotpress_add_gtest(test_extreme_cases
   LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
+
+# The process schedule alone: stages, T(t), p(t), the loading hold, checkpoint state.
+hotpress_add_gtest(test_process_schedule
+  SOURCES test_process_schedule.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS unit)
+

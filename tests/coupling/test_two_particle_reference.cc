@@ -2,7 +2,7 @@
 // independent reference solution of the same model equations.
 //
 // The DEM run: two equal NiAl spheres, bonded Maxwell contact at 1400 degC,
-// no walls, no load (MODEL.md 4), through load_scene/run_scene exactly as
+// no walls, no load (docs/model.md "Contact laws"), through load_scene/run_scene exactly as
 // `hotpress run` does it; history.csv gives the neck radius a(t) and the
 // centre distance d(t).
 //
@@ -16,7 +16,7 @@
 // everything in current lengths (r = r0 radius_scale(T)). Differentiating
 // delta_e(a) (d delta_e / dF = (2/3) delta_e / F, dF_s/da = pi gamma_s
 // sin(Psi/2)) gives an explicit ODE for (a, delta_v), integrated with ARKode
-// through coupling/sundials_adapter.h to rtol 1e-10. This code is written
+// through the test oracle tests/support/ode_oracle.h to rtol 1e-10. This code is written
 // from the equations: it does not call the DEM law (dem/contact/maxwell_sintering.h).
 //
 // Start: the DEM bonds at t = 0 with delta_e = delta0 (the initial Hertz
@@ -29,7 +29,7 @@
 #include "common/csv.h"
 #include "run/process_run.h"
 #include "scene/scene.h"
-#include "coupling/sundials_adapter.h"
+#include "ode_oracle.h"
 #include "material/powder_material.h"
 
 #include "scene_run_utils.h"
@@ -45,7 +45,8 @@
 #include <vector>
 
 using namespace hotpress;
-using namespace hotpress::coupling;
+using hotpress::testing::integrate_ode;
+using hotpress::testing::OdeSolution;
 namespace fs = std::filesystem;
 
 namespace
