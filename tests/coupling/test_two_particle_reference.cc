@@ -46,6 +46,7 @@
 
 using namespace hotpress;
 using hotpress::testing::integrate_ode;
+using hotpress::testing::OdeRhs;
 using hotpress::testing::OdeSolution;
 namespace fs = std::filesystem;
 
