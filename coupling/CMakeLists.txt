@@ -5,6 +5,7 @@
 add_library(hotpress_coupling
   process_schedule.cc
   tooling.cc
+  interface_maps.cc
   mpi_session.cc
   sundials_adapter.cc
 )

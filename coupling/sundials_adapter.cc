@@ -15,8 +15,8 @@
 
 #include "coupling/sundials_adapter.h"
 
-#include <deal.II/base/exceptions.h>
-#include <deal.II/lac/vector.h>
+#include "coupling/sundials_support.h"
+
 #include <deal.II/sundials/kinsol.h>
 
 #include <algorithm>
@@ -30,47 +30,7 @@ namespace hotpress::coupling
 {
   namespace
   {
-    using Vec = dealii::Vector<double>;
-
-    /// While alive, deal.II's Assert() throws its exception instead of calling
-    /// std::abort() (relevant with the debug library only). Restores the
-    /// previous setting on destruction. Not thread-safe: the setting is global.
-    class ThrowingAsserts
-    {
-    public:
-      ThrowingAsserts()
-        : previous_(dealii::deal_II_exceptions::internals::allow_abort_on_exception)
-      {
-        dealii::deal_II_exceptions::disable_abort_on_exception();
-      }
-      ~ThrowingAsserts()
-      {
-        if (previous_)
-          dealii::deal_II_exceptions::enable_abort_on_exception();
-      }
-      ThrowingAsserts(const ThrowingAsserts &)            = delete;
-      ThrowingAsserts &operator=(const ThrowingAsserts &) = delete;
-
-    private:
-      bool previous_;
-    };
-
-    void copy_in(const Vec &src, std::vector<double> &dst)
-    {
-      std::copy(src.begin(), src.end(), dst.begin());
-    }
-    void copy_out(const std::vector<double> &src, Vec &dst)
-    {
-      std::copy(src.begin(), src.end(), dst.begin());
-    }
-
-    std::string format(const double v)
-    {
-      std::ostringstream s;
-      s.precision(6);
-      s << v;
-      return s.str();
-    }
+    using namespace sundials_support;
   } // namespace
 
   // ---------------------------------------------------------------------------

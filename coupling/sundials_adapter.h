@@ -1,16 +1,17 @@
 #pragma once
-// The one place where hotpress talks to deal.II's SUNDIALS wrappers
+// The one place where the simulator talks to deal.II's SUNDIALS wrappers
 // (ARCHITECTURE.md 12): the KINSOL fixed point of the iterated coupling.
-// (The ARKode integrator that the two-particle test uses as its oracle is
-// test support: tests/support/ode_oracle.h.) deal.II 9.4's KINSOL callbacks return int
-// and do not catch exceptions; later releases changed both (void callbacks,
-// recoverable-error exceptions, SUNDIALS 7 contexts). Everything that depends
-// on that lives in sundials_adapter.cc; the interface below is plain C++ with
-// std::vector<double>, so a deal.II upgrade is a change of that one file.
+// deal.II 9.4's KINSOL callbacks return int and do not catch exceptions;
+// later releases changed both (void callbacks, recoverable-error exceptions,
+// SUNDIALS 7 contexts). Everything that depends on that lives in
+// sundials_adapter.cc (with coupling/sundials_support.h, the pieces every
+// SUNDIALS user here shares); the interface below is plain C++ with
+// std::vector<double>, so a deal.II upgrade changes that file (and, for the
+// tests, their ARKode oracle tests/support/ode_oracle.cc).
 //
 // Errors:
 //  * bad arguments: std::invalid_argument naming the argument;
-//  * an exception thrown by the user's function (G or f) is caught inside the
+//  * an exception thrown by the user's map G is caught inside the
 //    SUNDIALS callback, the solver is stopped, and the same exception is
 //    rethrown from solve_fixed_point() (never unwinds through SUNDIALS' C
 //    frames);

@@ -1,8 +1,8 @@
 #include "coupling/tooling.h"
 
+#include "coupling/interface_maps.h"
 #include "coupling/mpi_session.h"
 
-#include "fem/graphite_properties.h"
 #include "fem/tooling_model.h"
 
 #include <cmath>
@@ -20,6 +20,7 @@ namespace hotpress::coupling
 
   ToolingState Tooling::solve(const PowderLoads &l)
   {
+    // the one hand-over to the FEM model's own struct (behind the deal.II headers)
     fem::ToolingLoads f;
     f.temperature_K        = l.temperature;
     f.radial_stress_Pa     = l.radial_stress;
@@ -36,7 +37,7 @@ namespace hotpress::coupling
     s.max_von_mises             = r.max_von_mises_Pa;
     s.max_hoop_stress           = r.max_hoop_stress_Pa;
     s.interface_radial_force    = r.interface_radial_force_N;
-    s.band_area = 2.0 * M_PI * impl_->model.parameters().geometry.bore_radius * l.compact_height;
+    s.band_area = band_area(impl_->model.parameters().geometry.bore_radius, l.compact_height);
     return s;
   }
 
@@ -48,9 +49,4 @@ namespace hotpress::coupling
   unsigned Tooling::n_dofs() const { return impl_->model.n_dofs(); }
   unsigned Tooling::n_cells() const { return impl_->model.n_cells(); }
   const fem::ToolingParameters &Tooling::parameters() const { return impl_->model.parameters(); }
-
-  double graphite_free_strain(const fem::GraphiteProperties &g, const double T)
-  {
-    return fem::free_thermal_strain(g, T);
-  }
 } // namespace hotpress::coupling

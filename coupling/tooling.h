@@ -11,7 +11,9 @@
 
 namespace hotpress::coupling
 {
-  /// Powder loads on the tooling (MODEL.md 9, DEM -> FEM), SI.
+  /// Powder loads on the tooling (docs/model.md "Coupling", DEM -> FEM), SI:
+  /// the one loads struct of the coupling. The facade hands it to the FEM
+  /// model (fem::ToolingLoads lives behind the deal.II headers).
   struct PowderLoads
   {
     double temperature       = 293.15; ///< [K]
@@ -30,7 +32,7 @@ namespace hotpress::coupling
     double upper_punch_length_change = 0.0, lower_punch_length_change = 0.0; ///< [m]
     double max_von_mises = 0.0, max_hoop_stress = 0.0; ///< [Pa]
     double interface_radial_force = 0.0; ///< integral of the applied bore traction [N]
-    double band_area              = 0.0; ///< 2 pi R_bore H_real [m^2]
+    double band_area              = 0.0; ///< 2 pi R_bore H_real [m^2] (coupling::band_area)
   };
 
   class Tooling
@@ -49,7 +51,4 @@ namespace hotpress::coupling
     struct Impl;
     std::unique_ptr<Impl> impl_;
   };
-
-  /// Free thermal strain of the graphite bore alpha_mean(T) (T - T_ref) (rigid dies).
-  double graphite_free_strain(const fem::GraphiteProperties &g, double T);
 } // namespace hotpress::coupling

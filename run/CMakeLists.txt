@@ -4,6 +4,13 @@ add_library(hotpress_run
   run_output.cc
   measured_data.cc
   process_run.cc
+  step_loop.cc
+  coupled_exchange.cc
+  tooling_loop.cc
+  committed_output.cc
+  history_columns.cc
+  run_summary.cc
+  run_checkpoint.cc
   checkpoint.cc
 )
 target_include_directories(hotpress_run PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,12 +3,14 @@
 // atomically (DIR/checkpoint.tmp, then rename) and read back only after it has
 // been verified whole.
 //
-// Format (version 1), all integers little-endian as the machine writes them:
+// Format (version 2), all integers little-endian as the machine writes them:
 //   "HOTPRESS-CHECKPOINT\n"          20 bytes of magic
-//   uint32  format version           (this code reads exactly 1)
+//   uint32  format version           (this code reads exactly 2)
 //   uint64  payload size [bytes]
 //   uint64  FNV-1a 64 of the payload
 //   payload                          the scene as run (text), then the state
+//                                    (run/run_checkpoint.h; version 2: the run
+//                                    state split into loop, interface, statistics)
 // A file with another magic, another version, another size or checksum is
 // refused with a message that says which; nothing of it is used.
 //
@@ -37,7 +39,7 @@ namespace hotpress::run
     using std::runtime_error::runtime_error;
   };
 
-  constexpr std::uint32_t checkpoint_format_version = 1;
+  constexpr std::uint32_t checkpoint_format_version = 2;
 
   class CheckpointWriter
   {

@@ -2,15 +2,17 @@
 // One run of a scene, as `hotpress run` does it: the modules the scene needs
 // are built (particles and/or tooling), the process schedule is followed,
 // and the output contract is written (history.csv, summary.json,
-// scene.prm). The coupled time loop, per DEM step:
-//   1. advance the schedule (stage changes);           T(t), p(t)
-//   2. set the prescribed temperature;                 radii, moduli, D_gb
-//   3. exchange with the tooling at coupling times;    loads -> bore strain
-//   4. set the die radius (rigid: graphite expansion;  coupled: interpolated)
-//   5. servo the upper punch towards p(t);
-//   6. one DEM step;
-//   7. accumulate the wall loads for the next exchange;
-//   8. history rows, measured instants, progress, stability checks.
+// scene.prm). The coupled time loop, per DEM step (run/step_loop.cc):
+//   1. schedule       advance the stage;                      T(t), p(t)
+//   2. temperature    the prescribed one;                     radii, moduli, D_gb
+//   3. exchange       with the tooling at coupling times;     loads -> bore strain
+//   4. die radius     rigid: the bore model; coupled: interpolated (R = R0 (1 + eps))
+//   5. servo          the upper punch towards p(t);
+//   6. DEM step;
+//   7. loads          accumulated for the next exchange;
+//   8. outputs        history rows, measured instants, VTK, checkpoints, checks.
+// The pieces are listed in run/process_run_impl.h; the physics choices of
+// the coupling are in docs/model.md "Coupling".
 
 #include "common/json_writer.h"
 #include "run/measured_data.h"

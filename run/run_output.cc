@@ -51,39 +51,16 @@ namespace hotpress::run
     fs::create_directories(dir);
   }
 
-  void HistoryWriter::add_column(const std::string &name, Getter getter)
+  void HistoryWriter::open(const std::string &filename, const std::vector<std::string> &names,
+                           const bool append)
   {
-    names_.push_back(name);
-    getters_.push_back(std::move(getter));
+    out_.open(filename, names, append);
   }
 
-  void HistoryWriter::open(const std::string &filename, const bool append)
+  void HistoryWriter::write_row(const std::vector<std::string> &row)
   {
-    out_.open(filename, names_, append);
-  }
-
-  void HistoryWriter::write_row()
-  {
-    std::vector<std::string> row;
-    row.reserve(getters_.size());
-    for (const auto &g : getters_)
-      row.push_back(g());
-    if (buffering_)
-      buffer_.push_back(std::move(row));
-    else
-      {
-        out_.write_row(row);
-        ++rows_;
-      }
-  }
-
-  void HistoryWriter::commit()
-  {
-    for (const auto &row : buffer_)
-      out_.write_row(row);
-    rows_ += buffer_.size();
-    buffer_.clear();
-    buffering_ = false;
+    out_.write_row(row);
+    ++rows_;
   }
 
   PhaseTimer::Scope::Scope(PhaseTimer &t, std::string name)

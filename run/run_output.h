@@ -11,7 +11,6 @@
 #include "common/json_writer.h"
 
 #include <chrono>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -23,37 +22,24 @@ namespace hotpress::run
   /// std::runtime_error with the reason.
   void prepare_output_directory(const std::string &dir, bool force);
 
-  /// Columns of history.csv: each a name with its unit and a value getter.
+  /// history.csv: the header (the column names with their units, from
+  /// run/history_columns.h) and the rows, as they are given.
   class HistoryWriter
   {
   public:
-    using Getter = std::function<std::string()>;
-    void add_column(const std::string &name_with_unit, Getter getter);
     /// Opens the file and writes the header (or appends on resume).
-    void open(const std::string &filename, bool append = false);
-    /// Writes a row, or keeps it while buffering (a trial interval).
-    void write_row();
-    /// Rows of a trial are kept until commit() writes or discard() drops them.
-    void begin_buffer() { buffering_ = true; buffer_.clear(); }
-    void commit();
-    void discard() { buffer_.clear(); buffering_ = false; }
+    void open(const std::string &filename, const std::vector<std::string> &names, bool append = false);
+    void write_row(const std::vector<std::string> &row);
     void flush() { out_.flush(); }
     bool is_open() const { return out_.is_open(); }
-    const std::vector<std::string> &columns() const { return names_; }
-    /// Rows written or kept in the buffer.
-    std::size_t rows() const { return rows_ + buffer_.size(); }
     /// Rows written to the file.
     std::size_t rows_written() const { return rows_; }
     /// After a resume: the rows the file already holds.
     void set_rows_written(const std::size_t n) { rows_ = n; }
 
   private:
-    std::vector<std::string> names_;
-    std::vector<Getter>      getters_;
-    CsvWriter                out_;
-    std::size_t              rows_ = 0;
-    bool                     buffering_ = false;
-    std::vector<std::vector<std::string>> buffer_;
+    CsvWriter   out_;
+    std::size_t rows_ = 0;
   };
 
   /// Wall-clock time per named phase (summary.json "wall_time_s").

@@ -7,7 +7,7 @@ hotpress_add_gtest(test_sundials_adapter
   LABELS unit)
 
 
-# Coupled-consistency tests (MODEL.md 9): short runs of process I through
+# Coupled-consistency tests (docs/model.md "Coupling"): short runs of process I through
 # run_scene, ~2 min in all on one core.
 hotpress_add_gtest(test_coupled_consistency
   SOURCES test_coupled_consistency.cc
@@ -53,3 +53,10 @@ hotpress_add_gtest(test_process_schedule
   DEAL_II ON
   LABELS unit)
 
+# The interface maps alone: load accumulation, loads at the real compact's
+# scale, bore strain interpolation, the rigid bore models.
+hotpress_add_gtest(test_interface_maps
+  SOURCES test_interface_maps.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS unit)

@@ -1,7 +1,7 @@
 // Reduced versions of the extreme scenes in inputs/extreme/ (shortened with
 // Run/stop time and, where the interesting part comes late, a faster
 // heating rate). Each must either run stably -- finite state, relative
-// density in [0, 1.25] (the envelope density of MODEL.md 8 passes 1 when
+// density in [0, 1.25] (the envelope density of docs/model.md "Measurements" passes 1 when
 // sintering overlaps grow, docs/model.md), mass conserved -- or stop early
 // with a diagnostic naming the cause and the entry to change. Where a run
 // completes but did not do what was asked (pressure not held, not

@@ -2,7 +2,7 @@
 # simulator: the ODE oracle (SUNDIALS ARKode through deal.II 9.4) that
 # tests/coupling/test_two_particle_reference.cc integrates its reference with.
 add_library(hotpress_test_support STATIC ode_oracle.cc)
-target_include_directories(hotpress_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hotpress_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR})
 hotpress_use_deal_ii(hotpress_test_support)
 
 hotpress_add_gtest(test_ode_oracle

@@ -21,8 +21,8 @@
 
 #include "ode_oracle.h"
 
-#include <deal.II/base/exceptions.h>
-#include <deal.II/lac/vector.h>
+#include "coupling/sundials_support.h"
+
 #include <deal.II/sundials/arkode.h>
 
 #include <arkode/arkode_arkstep.h>
@@ -39,42 +39,7 @@ namespace hotpress::testing
 {
   namespace
   {
-    using Vec = dealii::Vector<double>;
-
-    /// While alive, deal.II's Assert() throws its exception instead of calling
-    /// std::abort() (relevant with the debug library only); restores the
-    /// previous setting on destruction. (The same guard as in
-    /// coupling/sundials_adapter.cc, which keeps its own: the simulator does
-    /// not link test support.)
-    class ThrowingAsserts
-    {
-    public:
-      ThrowingAsserts() : previous_(dealii::deal_II_exceptions::internals::allow_abort_on_exception)
-      {
-        dealii::deal_II_exceptions::disable_abort_on_exception();
-      }
-      ~ThrowingAsserts()
-      {
-        if (previous_)
-          dealii::deal_II_exceptions::enable_abort_on_exception();
-      }
-      ThrowingAsserts(const ThrowingAsserts &)            = delete;
-      ThrowingAsserts &operator=(const ThrowingAsserts &) = delete;
-
-    private:
-      bool previous_;
-    };
-
-    void copy_in(const Vec &src, std::vector<double> &dst) { std::copy(src.begin(), src.end(), dst.begin()); }
-    void copy_out(const std::vector<double> &src, Vec &dst) { std::copy(src.begin(), src.end(), dst.begin()); }
-
-    std::string format(const double v)
-    {
-      std::ostringstream s;
-      s.precision(6);
-      s << v;
-      return s.str();
-    }
+    using namespace coupling::sundials_support;
   } // namespace
 
   namespace

@@ -1,0 +1,224 @@
+// The DEM loop of a process run. Per DEM step (advance_until):
+//   1. schedule      advance the stage (the loading hold ends at rest)
+//   2. temperature   the prescribed T(t): radii, moduli, D_gb
+//   3. exchange      (coupled) at the interval ends, run by the callers
+//                    (particle_loop, coupled_exchange.cc)
+//   4. die radius    rigid: the bore model; coupled: interpolated bore strain
+//   5. servo         the upper punch towards p(t)
+//   6. DEM step
+//   7. loads         accumulated for the next exchange
+//   8. outputs       history rows, measured instants, VTK, checkpoints, checks
+// Side effects go to the OutputSink the caller hands in (a trial's keeps its
+// rows and drops VTK and checkpoints).
+#include "run/process_run_impl.h"
+
+#include "common/csv.h"
+#include "run/run_summary.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hotpress::run
+{
+  namespace
+  {
+    std::string num(const double v) { return format_number(v, 10); }
+
+    /// Stops a run with a diagnostic naming the cause and what to change.
+    [[noreturn]] void stop(const std::string &cause, const std::string &change)
+    {
+      throw std::runtime_error("run stopped: " + cause + ". " + change);
+    }
+  } // namespace
+
+  void ProcessRun::particle_loop()
+  {
+    if (!parsed_)
+      {
+        if (coupled())
+          exchange(0.0, /*initial=*/true);
+        history_row(out_); // t = 0
+        out_.vtk(true);
+        s_.loop.next_history    = scene_.output.history_interval;
+        s_.loop.next_checkpoint = scene_.output.checkpoint_interval;
+      }
+    while (!done())
+      {
+        if (!coupled())
+          advance_until(INFINITY, out_);
+        else if (scene_.coupling.scheme == scene::CouplingScheme::staggered)
+          {
+            if (s_.loop.t >= s_.interface.next_exchange - 1e-9 * scene_.coupling.interval)
+              exchange(s_.loop.t, false);
+            advance_until(s_.interface.next_exchange, out_);
+          }
+        else
+          {
+            iterated_interval();
+            out_.vtk(false); // at interval ends: trials write nothing
+            out_.checkpoint();
+          }
+      }
+    if (s_.loop.interrupted)
+      return; // the checkpoint holds the state; the resumed run writes the rest
+    history_row(out_); // the final state
+    out_.vtk(true);
+  }
+
+  bool ProcessRun::done() const
+  {
+    return schedule_.stage() == coupling::Stage::finished || s_.loop.stopped_early || s_.loop.interrupted;
+  }
+
+  /// Die radius R0 (1 + eps) at time t: the interpolated bore strain of the
+  /// tooling (coupled) or the rigid die's (docs/model.md "Process and walls").
+  double ProcessRun::die_radius(const double t) const
+  {
+    if (coupled())
+      return coupling::die_radius(R0_, s_.interface.bore.at(t));
+    return coupling::die_radius(R0_, rigid_bore_->strain(schedule_.temperature(t)));
+  }
+
+  /// DEM steps until t_end (or the end of the schedule, or an early stop).
+  void ProcessRun::advance_until(const double t_end, OutputSink &out)
+  {
+    dem::DemSystem &s        = *dem_;
+    LoopState      &L        = s_.loop;
+    const auto     &sched    = scene_.process.schedule;
+    const unsigned  dt_every = scene_.dem.dem.integration.time_step_interval;
+    const bool      has_top  = s.walls().present[dem::top_punch] && has_die_;
+    // (t_end may be +infinity: run to the end of the schedule)
+    const double t_stop = std::isfinite(t_end) ? t_end - 1e-12 * std::max(1.0, std::fabs(t_end)) : t_end;
+    while (L.t < t_stop)
+      {
+        // 1. schedule: the loading hold ends once the packing is at rest
+        if (schedule_.stage() == coupling::Stage::loading &&
+            L.t - schedule_.stage_start() >= sched.loading_time + sched.load_hold_time && L.steps % 100 == 0)
+          L.at_rest = dem::measure(s).energy_ratio < sched.rest_energy_ratio;
+        const coupling::Stage before = schedule_.stage();
+        if (schedule_.update(L.t, L.at_rest))
+          on_stage_change(before);
+        if (schedule_.stage() == coupling::Stage::finished)
+          return;
+        // 2. temperature T(t)
+        s.set_temperature(schedule_.temperature(L.t));
+        // 3. (exchanges happen at the interval ends, outside this loop)
+        // 4. die radius and its rate over the step
+        if (has_die_)
+          {
+            const double R_now = die_radius(L.t), R_next = die_radius(L.t + L.dt);
+            s.walls().radius      = R_now;
+            s.walls().radius_rate = (R_next - R_now) / L.dt;
+          }
+        // 5. servo: pressure control of the upper punch
+        double v_top = 0.0;
+        if (has_top)
+          {
+            const auto  &r  = s.reactions();
+            const double A  = s.walls().face_area();
+            v_top           = servo_.velocity(schedule_.pressure(L.t), r.normal_force[dem::top_punch] / A,
+                                              r.stiffness[dem::top_punch], A, L.dt);
+            s.walls().v_top = v_top;
+          }
+        // 6. one DEM step
+        s.step(L.dt);
+        s.walls().z_top += v_top * L.dt;
+        // 7. wall loads for the next exchange
+        if (coupled())
+          s_.interface.loads.add(s.walls(), s.reactions(), L.current.height, L.dt);
+        L.t += L.dt;
+        ++L.steps;
+        if (L.steps % dt_every == 0)
+          L.dt = s.stable_time_step();
+        // 8. outputs and checks
+        if (L.steps % 200 == 0)
+          quick_stability_check();
+        if (measured_)
+          measured_->check(L.t, schedule_, [&]() { return dem::measure(s).relative_density; });
+        if (L.t >= L.next_history)
+          {
+            history_row(out);
+            while (L.next_history <= L.t)
+              L.next_history += scene_.output.history_interval;
+          }
+        out.vtk(false);
+        if (out.checkpoint())
+          return;
+        if ((options_.stop_after_measurements && measured_ && measured_->complete()) ||
+            (stop_time_ > 0.0 && L.t >= stop_time_))
+          {
+            L.stopped_early = true;
+            return;
+          }
+        if (L.steps % 64 == 0)
+          progress_.report(coupling::stage_name(schedule_.stage()), L.t,
+                           L.t / std::max(schedule_.estimated_end(), 1e-30),
+                           "rho = " + format_number(L.current.relative_density, 4));
+      }
+  }
+
+  void ProcessRun::on_stage_change(const coupling::Stage before)
+  {
+    const dem::Measurements m = dem::measure(*dem_);
+    s_.stats.stages.push_back(stage_end_json(before, s_.loop.t, m, dem_->temperature()));
+    if (before == coupling::Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
+      s_.stats.warnings.push_back(not_at_rest_warning(m.energy_ratio));
+  }
+
+  /// Cheap checks every few steps: non-finite state, particles escaping.
+  void ProcessRun::quick_stability_check() const
+  {
+    const double t = s_.loop.t;
+    const double v = dem_->max_speed();
+    if (!std::isfinite(v))
+      stop("non-finite particle velocities at t = " + num(t) +
+             " s (the explicit integration "
+             "became unstable)",
+           "Reduce 'Time integration/safety factor' or raise 'Time integration/mass scaling'.");
+    if (has_die_)
+      {
+        const auto &P = dem_->particles();
+        const auto &w = dem_->walls();
+        for (std::size_t p = 0; p < P.size(); ++p)
+          {
+            const double rho = std::hypot(P.x[p], P.y[p]);
+            if (rho > w.radius + P.r[p] || P.z[p] < w.z_bottom - P.r[p] ||
+                (w.present[dem::top_punch] && P.z[p] > w.z_top + P.r[p]))
+              stop("particle " + std::to_string(P.id[p]) + " left the die at t = " + num(t) +
+                     " s (contacts too soft or too fast for the time step)",
+                   "Reduce 'Time integration/safety factor' or 'Pressure control/maximum punch speed [um/min]'.");
+          }
+      }
+  }
+
+  /// A history row now: measures, checks the state, updates the statistics
+  /// and hands the row to @p out.
+  void ProcessRun::history_row(OutputSink &out)
+  {
+    LoopState   &L        = s_.loop;
+    const double rho_prev = L.current.relative_density, t_prev = L.last_row_time;
+    L.current             = dem::measure(*dem_);
+    if (!L.current.finite)
+      stop("the state became non-finite at t = " + num(L.t) + " s", "Reduce 'Time integration/safety factor'.");
+    // The neck cap a_max = rbar sin(Psi/2) allows overlaps of ~0.45 rbar, a
+    // packing of spheres at ~1.1 "relative density" (overlapping volume
+    // counted twice): beyond 1.25 the state is not what the model describes.
+    if (L.current.relative_density > 1.25 || L.current.relative_density <= 0.0)
+      stop("relative density " + num(L.current.relative_density) + " at t = " + num(L.t) +
+             " s is outside [0, 1.25]: overlaps have grown beyond what the sintering model describes",
+           "Check the Powder entries (GB activation enthalpy, bond strength) and the Process pressure.");
+    // d rho / dt between rows
+    L.densification_rate =
+      out.history_rows() > 0 && L.t > t_prev ? (L.current.relative_density - rho_prev) / (L.t - t_prev) : 0.0;
+    L.last_row_time = L.t;
+    record_row(s_.stats, RowInstant{L.t, schedule_.stage(), schedule_.temperature(L.t), schedule_.pressure(L.t),
+                                    L.current, L.densification_rate, has_die_});
+    out.history_row(table_->row(row_source()));
+  }
+
+  HistoryRowSource ProcessRun::row_source() const
+  {
+    return HistoryRowSource{s_.loop, s_.interface, schedule_, dem_.get(), &reference_, z_top0_, has_die_,
+                            progress_.elapsed()};
+  }
+} // namespace hotpress::run
