@@ -7,7 +7,7 @@ hotpress_add_gtest(test_sundials_adapter
   LABELS unit)
 
 
-# Coupled-consistency tests (MODEL.md 9): short runs of process I through
+# Coupled-consistency tests (docs/model.md "Coupling"): short runs of process I through
 # run_scene, ~2 min in all on one core.
 hotpress_add_gtest(test_coupled_consistency
   SOURCES test_coupled_consistency.cc
@@ -24,10 +24,11 @@ hotpress_add_gtest(test_process_sintering
   LABELS integration)
 
 # DEM two-particle sintering (inputs/two_particle_sintering.prm) against the
-# quasi-static Maxwell equations integrated independently with ARKode.
+# quasi-static Maxwell equations integrated independently with ARKode (the
+# test oracle of tests/support).
 hotpress_add_gtest(test_two_particle_reference
   SOURCES test_two_particle_reference.cc
-  LIBS hotpress_run
+  LIBS hotpress_run hotpress_test_support
   DEAL_II ON
   LABELS integration)
 
@@ -44,3 +45,18 @@ hotpress_add_gtest(test_extreme_cases
   LIBS hotpress_run
   DEAL_II ON
   LABELS integration)
+
+# The process schedule alone: stages, T(t), p(t), the loading hold, checkpoint state.
+hotpress_add_gtest(test_process_schedule
+  SOURCES test_process_schedule.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS unit)
+
+# The interface maps alone: load accumulation, loads at the real compact's
+# scale, bore strain interpolation, the rigid bore models.
+hotpress_add_gtest(test_interface_maps
+  SOURCES test_interface_maps.cc
+  LIBS hotpress_coupling
+  DEAL_II ON
+  LABELS unit)
