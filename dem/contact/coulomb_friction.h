@@ -1,5 +1,5 @@
 #pragma once
-// Regularized Coulomb friction (MODEL.md 3): an elastic (penalty) tangential
+// Regularized Coulomb friction (docs/model.md §3): an elastic (penalty) tangential
 // spring with history, capped by mu F_n by return mapping (stick below the
 // cap, slide on it). The spring regularizes the discontinuous Coulomb law:
 // when the sliding direction reverses the force swings through the elastic
@@ -16,17 +16,14 @@
 // reset s = -(F_t + c_t v_t)/k_t so the spring holds exactly the capped force.
 // Conventions: see hertz_normal.h; F_t acts on particle i.
 
+#include "dem/contact/vec3d.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace hotpress::dem
 {
-  struct Vec3d
-  {
-    double x = 0, y = 0, z = 0;
-  };
-
   class CoulombFriction
   {
   public:
@@ -55,13 +52,9 @@ namespace hotpress::dem
     Vec3d update(Vec3d &s, const Vec3d &n, const Vec3d &vt, const double dt, const double k_t,
                  const double m_star, const double Fn, bool &sliding) const
     {
-      // rotate the spring into the current tangent plane, keeping its length
-      const double s_n     = s.x * n.x + s.y * n.y + s.z * n.z;
-      const double len2    = s.x * s.x + s.y * s.y + s.z * s.z;
-      Vec3d        p       = {s.x - s_n * n.x, s.y - s_n * n.y, s.z - s_n * n.z};
-      const double plen2   = p.x * p.x + p.y * p.y + p.z * p.z;
-      const double rescale = plen2 > 0.0 ? std::sqrt(len2 / plen2) : 0.0;
-      s = {p.x * rescale + vt.x * dt, p.y * rescale + vt.y * dt, p.z * rescale + vt.z * dt};
+      // rotate the spring into the current tangent plane, keeping its length; s += v_t dt
+      const Vec3d p = rotate_into_tangent_plane(s, n);
+      s             = {p.x + vt.x * dt, p.y + vt.y * dt, p.z + vt.z * dt};
 
       const double c_t = 2.0 * xi_t_ * std::sqrt(m_star * k_t);
       Vec3d F = {-k_t * s.x - c_t * vt.x, -k_t * s.y - c_t * vt.y, -k_t * s.z - c_t * vt.z};

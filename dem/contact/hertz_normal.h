@@ -1,5 +1,5 @@
 #pragma once
-// Hertz normal elastic force (MODEL.md 3).
+// Hertz normal elastic force F_e = (4/3) E* sqrt(R*) delta^{3/2} (docs/model.md §3).
 //
 // Conventions for every contact law in dem/: the normal n points from
 // particle i to partner j; the overlap delta = r_i + r_j - d_ij is positive in
@@ -11,7 +11,7 @@
 // k_n = dF_e/d(delta) = 2 E* sqrt(R* delta) = 2 E* a_H with the Hertz contact
 // radius a_H = sqrt(R* delta). The reference writes the law with
 // rbar = 2 r_i r_j/(r_i + r_j) and E/(1 - nu^2); its printed prefactor then
-// differs from textbook Hertz by sqrt(2). We use textbook Hertz (MODEL.md 3).
+// differs from textbook Hertz by sqrt(2). We use textbook Hertz (docs/model.md §3).
 
 #include <cmath>
 #include <stdexcept>
@@ -68,6 +68,12 @@ namespace hotpress::dem
     static double contact_radius(const double R_star, const double delta)
     {
       return delta > 0.0 ? std::sqrt(R_star * delta) : 0.0;
+    }
+    /// a_H = sqrt(R*) sqrt(delta) for delta >= 0, from sqrt(R*) (the pair
+    /// contacts keep sqrt(R*) as a constant) [m].
+    static double contact_radius_from_sqrt(const double sqrt_R_star, const double delta)
+    {
+      return sqrt_R_star * std::sqrt(delta);
     }
     /// k_n = 2 E* a_H [N/m].
     static double stiffness_from_radius(const double E_star, const double a_H)

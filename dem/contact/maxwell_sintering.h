@@ -1,5 +1,5 @@
 #pragma once
-// Maxwell viscoelastic sintering contact (MODEL.md 4): an elastic spring in
+// Maxwell viscoelastic sintering contact (docs/model.md §4): an elastic spring in
 // series with a viscous dashpot (the Maxwell element), in parallel with the
 // attractive sintering driving force.
 //
@@ -10,13 +10,14 @@
 //   da/dt = rbar * d(delta)/dt / a,  a0 = sqrt(rbar delta0 / 2) = sqrt(R* delta0),
 //   capped at a_max = rbar sin(Psi/2)
 // with rbar = 2 r_i r_j/(r_i + r_j) = 2 R*, and F_d = c_n d(delta_e)/dt the
-// damping of the elastic rate (MODEL.md 4: "plus damping of the elastic rate").
+// damping of the elastic rate (docs/model.md §4: "plus damping of the elastic rate").
 // Conventions: see hertz_normal.h.
 //
-// Choices where MODEL.md leaves a detail open (collected in docs/model.md):
+// Choices where the model leaves a detail open (collected in docs/model.md,
+// "Contact laws"):
 //  * The spring is Hertz in the elastic overlap, extended as an odd function
 //    into tension, F_e(delta_e) = sign(delta_e) (4/3) E* sqrt(R*) |delta_e|^{3/2},
-//    so that a bonded contact can carry tension (MODEL.md 4, cooling) with a
+//    so that a bonded contact can carry tension (docs/model.md §4, cooling) with a
 //    smooth, monotone spring law.
 //  * Update of the element over a step: exponential integration of
 //    dF_M/dt = k (delta_dot - F_M/eta) with the tangent stiffness k frozen at
@@ -35,7 +36,7 @@
 //    the viscous overlap freezes and the contact is elastic about it; the
 //    capillary force F_s is kept (with the neck frozen), so the net force is
 //    continuous at the freeze. (The authors' code drops F_s at a_max, a jump
-//    of F_s that MODEL.md 4 asks to avoid; its effect on density is < 1e-3.)
+//    of F_s that docs/model.md §4 asks to avoid; its effect on density is < 1e-3.)
 //  * A bond can break only when diffusion is frozen (cooled below T_act, or
 //    capped): while it flows, tension relaxes viscously. It breaks when the
 //    tension in the spring, -(F_M + F_d), exceeds sigma_b pi a^2; the
@@ -45,6 +46,8 @@
 //    touch elastically (Kelvin-Voigt) about delta_v.
 
 #include "dem/contact/fast_math.h"
+#include "dem/contact/normal_damping.h"
+#include "dem/contact/vec3d.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -80,24 +83,10 @@ namespace hotpress::dem
   {
   public:
     explicit MaxwellSintering(const MaxwellSinteringParameters &p)
-      : p_(p), half_sin_(std::sin(0.5 * p.dihedral_angle)),
+      : p_(validated(p)), damping_(p.damping_ratio), half_sin_(std::sin(0.5 * p.dihedral_angle)),
         c_r_(M_PI * p.surface_energy * 4.0 * (1.0 - std::cos(0.5 * p.dihedral_angle))),
         c_a_(M_PI * p.surface_energy * std::sin(0.5 * p.dihedral_angle))
-    {
-      if (!(p.surface_energy > 0.0))
-        throw std::invalid_argument("MaxwellSintering: surface energy gamma_s = " +
-                                    std::to_string(p.surface_energy) + " J/m^2 must be > 0");
-      if (!(p.dihedral_angle > 0.0) || !(p.dihedral_angle < M_PI))
-        throw std::invalid_argument("MaxwellSintering: dihedral angle Psi = " +
-                                    std::to_string(p.dihedral_angle * 180.0 / M_PI) +
-                                    " deg must be in (0, 180)");
-      if (!(p.bond_strength >= 0.0))
-        throw std::invalid_argument("MaxwellSintering: bond strength = " +
-                                    std::to_string(p.bond_strength) + " Pa must be >= 0");
-      if (!(p.damping_ratio >= 0.0 && p.damping_ratio <= 1.0))
-        throw std::invalid_argument("MaxwellSintering: damping ratio = " +
-                                    std::to_string(p.damping_ratio) + " must be in [0, 1]");
-    }
+    {}
 
     const MaxwellSinteringParameters &parameters() const { return p_; }
 
@@ -138,15 +127,47 @@ namespace hotpress::dem
       return std::copysign(cbrt_fast(x * x), F); // = |x|^{2/3} (relative error < 1e-10)
     }
 
+    /// Elastic energy of the odd Hertz spring, (2/5) |F_e d| [J].
+    static double spring_energy(const double E_star, const double sqrt_R, const double d)
+    {
+      return 0.4 * std::fabs(spring_force(E_star, sqrt_R, d) * d);
+    }
+
+    /// The overlap that the Kelvin-Voigt law of a broken bond sees: its
+    /// broken, flattened faces touch about the kept viscous offset,
+    /// delta_KV = delta - delta_v(T0) s (s = r(T)/r0) [m].
+    static double broken_bond_overlap(const MaxwellState &st, const double delta,
+                                      const double scale)
+    {
+      return delta - st.delta_v * scale;
+    }
+
     /// Exponential (L-stable) update of a Maxwell element with spring
     /// stiffness k and viscosity eta, driven at the overlap rate delta_dot
     /// over dt, from force F0. Exact for constant k, eta, delta_dot.
     static double relax(const double F0, const double eta, const double k,
                         const double delta_dot, const double dt)
     {
-      const double F_visc = eta * delta_dot;             // viscous limit
-      const double h      = eta > 0.0 ? k * dt / eta : INFINITY; // dt / tau
-      return F_visc + (F0 - F_visc) * std::exp(-h);
+      const double F_visc = eta * delta_dot; // viscous limit
+      return F_visc + (F0 - F_visc) * decay(eta, k, dt);
+    }
+    /// The same element in the tangent plane (the optional tangential
+    /// viscous resistance of a bond): the force opposes the tangential
+    /// velocity v_t of i relative to j, dF/dt = -k v_t - (k/eta) F, so
+    /// F(n+1) = F(n) e - eta v_t (1 - e), e = exp(-k dt/eta), per component
+    /// (relax() at the rate -v_t).
+    static Vec3d relax(const Vec3d &F0, const double eta, const double k, const Vec3d &vt,
+                       const double dt)
+    {
+      const double e = decay(eta, k, dt);
+      return {F0.x * e - eta * vt.x * (1.0 - e), F0.y * e - eta * vt.y * (1.0 - e),
+              F0.z * e - eta * vt.z * (1.0 - e)};
+    }
+    /// exp(-dt/tau) with tau = eta/k (0 for eta = 0: a dashpot without viscosity).
+    static double decay(const double eta, const double k, const double dt)
+    {
+      const double h = eta > 0.0 ? k * dt / eta : INFINITY; // dt / tau
+      return std::exp(-h);
     }
 
     struct Result
@@ -221,7 +242,7 @@ namespace hotpress::dem
             }
           r.spring_force  = F1;
           r.stiffness     = k;
-          r.damping_force = 2.0 * p_.damping_ratio * std::sqrt(m_star * k) * elastic_rate;
+          r.damping_force = damping_.force(m_star, k, elastic_rate); // c_n d(delta_e)/dt
           r.driving_force = driving_force(rbar, s.neck);
           r.normal_force  = F1 + r.damping_force - r.driving_force;
         }
@@ -231,7 +252,7 @@ namespace hotpress::dem
           s.delta_e       = delta - s.delta_v;
           r.spring_force  = spring_force(E_star, sqrt_R, s.delta_e);
           r.stiffness     = spring_stiffness(E_star, sqrt_R, s.delta_e);
-          r.damping_force = 2.0 * p_.damping_ratio * std::sqrt(m_star * r.stiffness) * delta_dot;
+          r.damping_force = damping_.force(m_star, r.stiffness, delta_dot); // c_n d(delta)/dt
           r.driving_force = driving_force(rbar, s.neck);
           r.normal_force  = r.spring_force + r.damping_force - r.driving_force;
         }
@@ -258,7 +279,26 @@ namespace hotpress::dem
     }
 
   private:
+    static const MaxwellSinteringParameters &validated(const MaxwellSinteringParameters &p)
+    {
+      if (!(p.surface_energy > 0.0))
+        throw std::invalid_argument("MaxwellSintering: surface energy gamma_s = " +
+                                    std::to_string(p.surface_energy) + " J/m^2 must be > 0");
+      if (!(p.dihedral_angle > 0.0) || !(p.dihedral_angle < M_PI))
+        throw std::invalid_argument("MaxwellSintering: dihedral angle Psi = " +
+                                    std::to_string(p.dihedral_angle * 180.0 / M_PI) +
+                                    " deg must be in (0, 180)");
+      if (!(p.bond_strength >= 0.0))
+        throw std::invalid_argument("MaxwellSintering: bond strength = " +
+                                    std::to_string(p.bond_strength) + " Pa must be >= 0");
+      if (!(p.damping_ratio >= 0.0 && p.damping_ratio <= 1.0))
+        throw std::invalid_argument("MaxwellSintering: damping ratio = " +
+                                    std::to_string(p.damping_ratio) + " must be in [0, 1]");
+      return p;
+    }
+
     MaxwellSinteringParameters p_;
+    NormalDamping              damping_; ///< c_n = 2 xi sqrt(m* k) of the elastic rate
     double                     half_sin_, c_r_, c_a_;
   };
 } // namespace hotpress::dem

@@ -1,5 +1,5 @@
 #pragma once
-// Viscous normal damping as a fraction of critical (MODEL.md 3):
+// Viscous normal damping as a fraction of critical (docs/model.md §3):
 // F_d = c_n delta_dot, c_n = 2 xi sqrt(m* k_n), with k_n the current Hertz
 // tangent stiffness and m* the (mass-scaled) effective mass. Because
 // k_n ~ delta^{1/2}, c_n ~ delta^{1/4}: this is Tsuji et al.'s (1992) damping,
@@ -39,7 +39,7 @@ namespace hotpress::dem
     /// restitutes e when tension is allowed:
     /// xi = sqrt(5/6) (-ln e) / sqrt(ln^2 e + pi^2) (the relation LIGGGHTS
     /// and EDEM use; exact for this law, checked by integration in the tests).
-    /// With tension cut off (MODEL.md 3) the restitution is slightly higher.
+    /// With tension cut off (docs/model.md §3) the restitution is slightly higher.
     static double damping_ratio_for_restitution(const double e)
     {
       if (!(e > 0.0 && e <= 1.0))

@@ -2,19 +2,15 @@
 // Parameters of the DEM engine (SI). The scene layer (coupling/) declares and
 // parses them from the scene file, in process-engineer units.
 
+#include "dem/contact/kelvin_voigt.h"
 #include "dem/contact/maxwell_sintering.h"
 #include "dem/engine/walls.h"
 #include "material/powder_material.h"
 
 namespace hotpress::dem
 {
-  enum class TangentialStiffness
-  {
-    mindlin, ///< k_t = 8 G* sqrt(R* delta)
-    ratio    ///< k_t = ratio * k_n
-  };
-
-  /// Kelvin-Voigt contact law for compaction, heating and cooling (MODEL.md 3).
+  /// Kelvin-Voigt contact law for compaction, heating and cooling (docs/model.md §3):
+  /// F_n = max(F_e + c_n vn, 0), c_n = 2 xi sqrt(m* k_n); |F_t| <= mu F_n.
   struct ContactParameters
   {
     double              damping_ratio            = 0.3; ///< xi, fraction of critical
@@ -24,7 +20,8 @@ namespace hotpress::dem
     double              tangential_damping_ratio = 0.3; ///< xi_t
   };
 
-  /// The sintering stage (MODEL.md 4).
+  /// The sintering stage (docs/model.md §4): Maxwell bonds,
+  /// F_M = F_e(delta_e) = eta d(delta_v)/dt, eta = pi a^4 / (8 D_eff).
   struct SinteringParameters
   {
     bool   enabled = true; ///< build sintering state at all (false: never bond)
@@ -43,7 +40,6 @@ namespace hotpress::dem
     /// Overlap (relative to the smallest radius) assumed for the time step when
     /// there are few contacts, so free flight still resolves impacts [-].
     double   reference_overlap    = 1.0e-3;
-    double   gravity              = 0.0;    ///< body acceleration along -z [m/s^2] (scaled masses)
     /// Background (mass-proportional) viscous damping: velocities and spins
     /// decay as exp(-t/tau); tau = 0 turns it off (the default for process
     /// runs; the specimen generator uses it to bring rattlers to rest) [s].

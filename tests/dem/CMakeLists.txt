@@ -1,7 +1,9 @@
-# The contact laws against closed forms; the engine (pairs, walls, threads,
+# The contact laws and the contact kinematics against closed forms and hand
+# computations; the engine (pairs, walls, threads,
 # state restore); the specimen's size distributions and random numbers.
 hotpress_add_gtest(test_dem_contact
-  SOURCES contact/test_contact_laws.cc contact/test_fast_math.cc
+  SOURCES contact/test_contact_laws.cc contact/test_contact_kinematics.cc contact/test_kelvin_voigt.cc
+          contact/test_fast_math.cc
   LIBS hotpress_dem_contact LABELS unit)
 hotpress_add_gtest(test_dem_engine SOURCES engine/test_dem_system.cc LIBS hotpress_dem LABELS unit)
 hotpress_add_gtest(test_size_distribution SOURCES specimen/test_size_distribution.cc LIBS hotpress_dem LABELS unit)
