@@ -75,7 +75,6 @@ namespace hotpress::bench
                                           r.stiffness[dem::top_punch], A, dt);
           s.walls().v_top = v;
           s.step(dt);
-          s.walls().z_top += v * dt;
           if ((k + 1) % dt_every == 0)
             dt = s.stable_time_step();
         }

@@ -9,7 +9,13 @@ target_include_directories(hotpress_dem_contact INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_library(hotpress_dem
   engine/particles.cc
+  engine/walls.cc
   engine/dem_system.cc
+  engine/pair_forces.cc
+  engine/wall_forces.cc
+  engine/integration.cc
+  engine/time_step.cc
+  engine/dem_state.cc
   engine/neighbor_search.cc
   engine/measurements.cc
   specimen/specimen.cc
@@ -20,3 +26,6 @@ target_include_directories(hotpress_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hotpress_dem PUBLIC hotpress_dem_contact hotpress_material hotpress_common
   Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(hotpress_dem PRIVATE ${HOTPRESS_WARNINGS} ${HOTPRESS_FAST_FLAGS})
+# z += v dt of the punch faces rounds the product and the sum separately, as
+# the callers did before the engine moved the faces (engine/walls.cc).
+set_source_files_properties(engine/walls.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

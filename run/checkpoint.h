@@ -3,9 +3,9 @@
 // atomically (DIR/checkpoint.tmp, then rename) and read back only after it has
 // been verified whole.
 //
-// Format (version 1), all integers little-endian as the machine writes them:
+// Format (version 2), all integers little-endian as the machine writes them:
 //   "HOTPRESS-CHECKPOINT\n"          20 bytes of magic
-//   uint32  format version           (this code reads exactly 1)
+//   uint32  format version           (this code reads exactly 2)
 //   uint64  payload size [bytes]
 //   uint64  FNV-1a 64 of the payload
 //   payload                          the scene as run (text), then the state
@@ -37,7 +37,7 @@ namespace hotpress::run
     using std::runtime_error::runtime_error;
   };
 
-  constexpr std::uint32_t checkpoint_format_version = 1;
+  constexpr std::uint32_t checkpoint_format_version = 2; // 2: DemSystem::State lost modulus_scale
 
   class CheckpointWriter
   {

@@ -398,7 +398,6 @@ namespace hotpress::run
             }
           // 6. one DEM step
           s.step(s_.dt);
-          s.walls().z_top += v_top * s_.dt;
           // 7. loads for the next exchange
           if (coupled)
             s_.loads.add(s, s_.current.height, s_.dt);

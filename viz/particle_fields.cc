@@ -34,7 +34,8 @@ namespace hotpress::viz
             // the Kelvin-Voigt overlap, about the kept viscous offset for a broken bond
             const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
             const double delta = P.r[i] + P.r[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-            const double d_kv  = broken ? delta - C.maxwell[k].delta_v * s : delta;
+            const double d_kv =
+              broken ? dem::MaxwellSintering::broken_bond_overlap(C.maxwell[k], delta, s) : delta;
             if (!(d_kv > 0.0))
               continue;
           }

@@ -1,6 +1,7 @@
 #pragma once
 // The DEM engine: particles, contacts with history, walls, the contact laws
-// and the explicit time integration (MODEL.md 3, 4, 6, 7).
+// and the explicit time integration (docs/model.md §3 Kelvin-Voigt contacts,
+// §4 sintering contacts, §6 time integration, §7 walls).
 //
 // One step (symplectic Euler / leap-frog form of velocity Verlet):
 //   1. rebuild the neighbour lists if a particle, radius or wall moved more
@@ -10,13 +11,21 @@
 //   3. wall forces likewise (parallel over wall contacts);
 //   4. per particle, gather its contacts' forces in a fixed order, then
 //      v += F/m dt, w += T/I dt, x += v dt (parallel over particles);
-//   5. wall reactions summed serially in a fixed order.
+//   5. wall reactions summed serially in a fixed order;
+//   6. the punch faces move by their prescribed velocities, z += v dt.
 // Because every sum has a fixed order, results are bitwise identical for any
 // number of threads.
+//
+// The laws are composed once (KelvinVoigt for pairs and for each wall,
+// MaxwellSintering for bonds) and fed each contact's kinematics
+// (contact_kinematics.h), constants and history. The member functions are
+// spread over dem_system.cc (set-up, temperature, step), pair_forces.cc,
+// wall_forces.cc, integration.cc, time_step.cc, dem_state.cc and
+// neighbor_search.cc.
 
-#include "dem/contact/coulomb_friction.h"
-#include "dem/engine/dem_parameters.h"
+#include "dem/contact/kelvin_voigt.h"
 #include "dem/contact/maxwell_sintering.h"
+#include "dem/engine/dem_parameters.h"
 #include "dem/engine/particles.h"
 #include "dem/specimen/specimen.h"
 #include "dem/engine/walls.h"
@@ -99,13 +108,11 @@ namespace hotpress::dem
     /// temperature-dependent moduli and diffusivity.
     void   set_temperature(double T);
     double temperature() const { return temperature_; }
-    /// Whether contacts sinter now (T >= T_act and sintering enabled).
-    bool diffusion_active() const { return diffusion_active_; }
 
     DieWalls       &walls() { return walls_; }
     const DieWalls &walls() const { return walls_; }
 
-    /// One time step of length dt [s].
+    /// One time step of length dt [s]; the punch faces move by v dt.
     void step(double dt);
     /// Stable time step C min sqrt(m*/k) over current contacts (with the
     /// tangential/rotational mode), capped by max_time_step [s].
@@ -120,23 +127,15 @@ namespace hotpress::dem
     const DemParameters  &parameters() const { return parameters_; }
     const DemCounters    &counters() const { return counters_; }
     double                time() const { return time_; }
-    void                  set_time(double t) { time_ = t; }
     /// Current E* of a particle pair and of a particle with wall w [Pa].
     double pair_modulus() const { return E_star_pp_; }
     double wall_modulus(unsigned w) const { return E_star_w_[w]; }
     double radius_scale() const { return radius_scale_; }
     int    threads() const { return threads_; }
-    /// Changes the mass scaling factor beta.
-    void set_mass_scaling(double beta);
     /// Turns the body acceleration (generation only) on or off [m/s^2, along -z].
     void set_gravity(double g) { gravity_ = g; }
     /// Background damping time tau [s] (0: off).
     void set_background_damping(double tau) { parameters_.integration.background_damping_time = tau; }
-    /// Scales every contact modulus (E*, G*) by f: a numerical device of the
-    /// specimen generator, which jams the packing with soft particles (fewer
-    /// steps per rearrangement) and then stiffens them back to f = 1.
-    void set_modulus_scale(double f);
-    double modulus_scale() const { return modulus_scale_; }
     /// Largest particle speed [m/s].
     double max_speed() const;
     /// Turns friction on or off (generation); restores the scene's values when false.
@@ -166,15 +165,14 @@ namespace hotpress::dem
       std::vector<double>               x_ref, y_ref, z_ref;
       double scale_ref = 1.0, max_disp2 = 0.0;
       bool   must_rebuild = true;
-      double temperature = 0.0, time = 0.0, gravity = 0.0, modulus_scale = 1.0;
+      double temperature = 0.0, time = 0.0, gravity = 0.0;
       double background_damping_time = 0.0;
       /// Every member (save/restore and checkpoints use this one list).
       auto tie()
       {
         return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
                         counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
-                        must_rebuild, time, gravity, modulus_scale, background_damping_time,
-                        temperature);
+                        must_rebuild, time, gravity, background_damping_time, temperature);
       }
     };
     State save_state() const;
@@ -188,6 +186,7 @@ namespace hotpress::dem
     void compute_pair_forces(double dt);
     void compute_wall_forces(double dt);
     void add_wall_forces();
+    void sum_wall_reactions();
     void gather_forces();
     void integrate(double dt);
 
@@ -206,8 +205,8 @@ namespace hotpress::dem
     DemCounters   counters_;
 
     // laws composed once
-    CoulombFriction  pair_friction_;
-    std::array<CoulombFriction, n_walls> wall_friction_;
+    KelvinVoigt                      pair_law_;
+    std::array<KelvinVoigt, n_walls> wall_law_;
     std::unique_ptr<MaxwellSintering> maxwell_; ///< null when no sintering can occur
 
     // state at the last neighbour build
@@ -229,7 +228,6 @@ namespace hotpress::dem
     double D_eff_            = 0.0;
     bool   diffusion_active_ = false;
     double gravity_          = 0.0;
-    double modulus_scale_    = 1.0;
     double time_             = 0.0;
     int    threads_          = 1;
   };

@@ -1,6 +1,8 @@
 #include "dem/engine/measurements.h"
 
-#include "dem/contact/hertz_normal.h"
+#include "dem/contact/contact_kinematics.h"
+#include "dem/contact/kelvin_voigt.h"
+#include "dem/contact/maxwell_sintering.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,8 +71,9 @@ namespace hotpress::dem
       {
         const bool bonded = (C.flags[k] & PairContacts::bonded) && !C.maxwell.empty();
         const std::uint32_t i = C.i[k], j = C.j[k];
-        const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
-        const double delta = P.r[i] + P.r[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double        delta = pair_separation({P.x[i], P.y[i], P.z[i]}, P.r[i],
+                                                    {P.x[j], P.y[j], P.z[j]}, P.r[j])
+                               .overlap(); // r_i + r_j - d
         const double R_star = C.sqrt_R0[k] * C.sqrt_R0[k] * s;
         if (bonded)
           {
@@ -79,17 +82,19 @@ namespace hotpress::dem
             if (st.capped)
               ++m.capped;
             neck_ratios.push_back(st.neck / (2.0 * C.sqrt_R0[k] * C.sqrt_R0[k])); // a / rbar (both at T0)
-            const double Fe = MaxwellSintering::spring_force(E_star, std::sqrt(R_star), st.delta_e);
-            m.elastic_energy += 0.4 * std::fabs(Fe * st.delta_e);
+            // (2/5) |F_e delta_e| of the Maxwell spring
+            m.elastic_energy += MaxwellSintering::spring_energy(E_star, std::sqrt(R_star), st.delta_e);
           }
         else
           {
             const bool   broken = (C.flags[k] & PairContacts::broken) && !C.maxwell.empty();
-            const double d_kv   = broken ? delta - C.maxwell[k].delta_v * s : delta;
+            const double d_kv =
+              broken ? MaxwellSintering::broken_bond_overlap(C.maxwell[k], delta, s) : delta;
             if (d_kv > 0.0)
               {
                 ++m.contacts;
-                m.elastic_energy += HertzNormal::energy(E_star, R_star, d_kv);
+                // (8/15) E* sqrt(R*) delta^{5/2} of the Hertz spring
+                m.elastic_energy += KelvinVoigt::elastic_energy(E_star, R_star, d_kv);
               }
           }
       }
@@ -99,11 +104,9 @@ namespace hotpress::dem
         for (std::size_t k = 0; k < W.size(); ++k)
           if (W.kn[k] > 0.0)
             {
-              // (2/5) F_e delta with delta = (3 F_e/(2 k_n)) from F_e = (2/3) k_n delta
-              const double r     = P.r[W.p[k]];
-              const double a_H   = W.kn[k] / (2.0 * system.wall_modulus(w));
-              const double delta = a_H * a_H / r;
-              m.elastic_energy += HertzNormal::energy(system.wall_modulus(w), r, delta);
+              // the Hertz spring of a wall contact (R* = r), from its k_n = 2 E* sqrt(R* delta)
+              m.elastic_energy += KelvinVoigt::elastic_energy_from_stiffness(
+                system.wall_modulus(w), P.r[W.p[k]], W.kn[k]);
             }
       }
     m.coordination    = P.size() ? 2.0 * double(m.contacts) / double(P.size()) : 0.0;

@@ -177,13 +177,8 @@ namespace hotpress::dem
           continue;
         for (std::size_t p = 0; p < n; ++p)
           {
-            double gap;
-            if (w == die_wall)
-              gap = walls_.radius - (std::sqrt(Pp.x[p] * Pp.x[p] + Pp.y[p] * Pp.y[p]) + Pp.r[p]);
-            else if (w == bottom_punch)
-              gap = (Pp.z[p] - Pp.r[p]) - walls_.z_bottom;
-            else
-              gap = walls_.z_top - (Pp.z[p] + Pp.r[p]);
+            // the gap is minus the overlap of the wall contact
+            const double gap = -wall_partner(w, walls_, Pp.x[p], Pp.y[p], Pp.z[p], Pp.r[p]).delta;
             if (gap < skin)
               C.p.push_back(std::uint32_t(p));
           }

@@ -35,15 +35,6 @@ namespace hotpress::dem
     apply(id);
   }
 
-  void ParticleStore::set_mass_scaling(const double beta)
-  {
-    for (std::size_t p = 0; p < size(); ++p)
-      {
-        inv_mass[p]    = 1.0 / (beta * mass[p]);
-        inv_inertia[p] = 1.0 / (beta * 0.4 * mass[p] * r0[p] * r0[p]);
-      }
-  }
-
   double ParticleStore::total_mass() const
   {
     double m = 0.0;

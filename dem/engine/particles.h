@@ -3,7 +3,7 @@
 // twice: r0, the reference radius at T0, and r = r0 (1 + alpha (T - T0)),
 // recomputed from r0 whenever the temperature changes (never compounded).
 // Masses are the real masses (used for density); the integrator uses the
-// mass-scaled inverse masses (MODEL.md 6).
+// mass-scaled inverse masses 1/(beta m) and 1/(beta (2/5) m r0^2) (docs/model.md §6).
 
 #include <cstdint>
 #include <tuple>
@@ -38,8 +38,6 @@ namespace hotpress::dem
              std::uint32_t identifier);
     /// Reorders all arrays by @p order (new index k holds old order[k]).
     void permute(const std::vector<std::uint32_t> &order);
-    /// Sets the mass scaling factor beta (inverse masses and inertias).
-    void set_mass_scaling(double beta);
     double total_mass() const;
   };
 } // namespace hotpress::dem

@@ -1,9 +1,18 @@
 #pragma once
 // The die: a cylindrical bore of radius R_w(t) about the z axis and two punch
-// faces, planes z = z_bottom(t) and z = z_top(t) (MODEL.md 7). A wall is
+// faces, planes z = z_bottom(t) and z = z_top(t) (docs/model.md §7). A wall is
 // contact partner j with infinite radius and mass and a prescribed velocity
-// (ARCHITECTURE.md 3). Any of the three may be absent (e.g. free sintering of
-// two particles).
+// (ARCHITECTURE.md 3; contact_kinematics.h). Any of the three may be absent
+// (e.g. free sintering of two particles).
+//
+// Wall kinematics: the caller prescribes the velocities (the servo sets
+// v_top; the die radius and its rate come from the bore expansion or the
+// tooling, set before every step); DemSystem::step() moves the punch faces
+// by their velocities at the end of the step, z += v dt. The die radius is
+// not advanced by the engine: the caller sets it from the bore strain at
+// each step's start time, and radius_rate is its rate over the step.
+
+#include "dem/contact/contact_kinematics.h"
 
 #include <array>
 #include <cmath>
@@ -28,7 +37,22 @@ namespace hotpress::dem
     double z_top       = 0.0; ///< [m]
     double v_top       = 0.0; ///< [m/s]
     double face_area() const { return 3.14159265358979323846 * radius * radius; }
+    /// Moves the punch faces over a step dt [s] by their velocities:
+    /// z += v dt (walls.cc).
+    void advance(double dt);
   };
+
+  /// Wall @p w as contact partner of a particle at (x, y, z) of radius r:
+  /// normal, overlap (-gap) and the wall's velocity at the contact.
+  inline WallPartner wall_partner(const unsigned w, const DieWalls &walls, const double x,
+                                  const double y, const double z, const double r)
+  {
+    if (w == die_wall)
+      return bore_partner(x, y, r, walls.radius, walls.radius_rate);
+    if (w == bottom_punch)
+      return face_below(z, r, walls.z_bottom, walls.v_bottom);
+    return face_above(z, r, walls.z_top, walls.v_top);
+  }
 
   /// Reactions of the particles on the walls, summed once per step.
   struct WallReactions

@@ -42,7 +42,6 @@ namespace hotpress::viz::testing
           sys->set_temperature(temperature_K);
         sys->walls().v_top = -2e-9 / dt; // the upper punch moves down 2 nm a step
         sys->step(dt);
-        sys->walls().z_top += sys->walls().v_top * dt;
       }
     return sys;
   }

@@ -298,8 +298,7 @@ TEST(DemSystem, ResultsDoNotDependOnTheThreadCount)
       DemSystem s(make_specimen(balls, 18e-6, 0.0, 20e-6), material::PowderMaterial{}, p);
       for (int n = 0; n < 300; ++n)
         {
-          s.walls().v_top = -2e-8;
-          s.walls().z_top -= 2e-8 * 0.05;
+          s.walls().v_top = -2e-8; // the engine moves the punch by v dt
           s.step(0.05);
         }
       (threads == 1 ? z1 : z2) = s.particles().z;
@@ -325,8 +324,7 @@ TEST(DemSystem, RestoredStateContinuesBitwiseLikeTheOriginal)
     for (int k = 0; k < n; ++k)
       {
         s.set_temperature(T);
-        s.walls().v_top = -2e-8;
-        s.walls().z_top -= 2e-8 * 0.05;
+        s.walls().v_top = -2e-8; // the engine moves the punch by v dt
         s.step(0.05);
       }
   };
