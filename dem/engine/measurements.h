@@ -1,5 +1,5 @@
 #pragma once
-// What is measured (MODEL.md 8): density, shrinkage, stresses, coordination,
+// What is measured (docs/model.md §8): density, shrinkage, stresses, coordination,
 // necks, energies. Computed on demand (at output intervals), never per step.
 //
 //   V = pi R_x R_y H, R_x = (max(x + r) - min(x - r))/2 (likewise y, and H

@@ -1,5 +1,5 @@
 #pragma once
-// Pressure control of the upper punch (MODEL.md 7): the punch moves so that
+// Pressure control of the upper punch (docs/model.md §7): the punch moves so that
 // the mean axial stress the particles exert on it follows the prescribed
 // history. A proportional servo whose gain is normalised by the current
 // stiffness of the punch contacts (as in PFC's wall servo):

@@ -95,7 +95,7 @@ namespace hotpress::dem
 
   SizeDistribution SizeDistribution::default_log_normal()
   {
-    // MODEL.md 2: the fit that reproduces the reference small specimen.
+    // docs/model.md §2: the fit that reproduces the reference small specimen.
     return log_normal(units::micrometre(3.35), 0.6, units::micrometre(1.5),
                       units::micrometre(19.5));
   }

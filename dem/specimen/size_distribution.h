@@ -1,5 +1,5 @@
 #pragma once
-// Particle size distributions of the specimen (MODEL.md section 2).
+// Particle size distributions of the specimen (docs/model.md §2).
 //
 // A SizeDistribution is the NUMBER distribution of particle diameters d
 // (SI metres) on a finite range [d_min, d_max]: number_cdf(d) is the fraction
@@ -60,7 +60,7 @@ namespace hotpress::dem
     static SizeDistribution log_normal(double median_m, double sigma_ln, double d_min_m,
                                        double d_max_m);
 
-    /// The project's default fit (MODEL.md 2): log_normal(3.35 um, 0.6, 1.5 um, 19.5 um).
+    /// The project's default fit (docs/model.md §2): log_normal(3.35 um, 0.6, 1.5 um, 19.5 um).
     static SizeDistribution default_log_normal();
 
     /// A tabulated cumulative distribution, diameters in metres, fractions in

@@ -1,7 +1,7 @@
 #pragma once
 // A specimen: particle centres and reference radii (at T0) in a cylindrical
 // die, as made by the specimen generator and reused by every run
-// (MODEL.md 2). File format: CSV with '#'-comment metadata lines
+// (docs/model.md §2). File format: CSV with '#'-comment metadata lines
 //   # hotpress specimen v1
 //   # die_radius_m = ..., bottom_z_m = ..., top_z_m = ...
 //   # any provenance lines

@@ -1,5 +1,5 @@
 #pragma once
-// Specimen generation (MODEL.md 2): (a) non-overlapping particles placed at
+// Specimen generation (docs/model.md §2): (a) non-overlapping particles placed at
 // random in a taller cylinder (a loose cloud, random sequential insertion,
 // largest first, stratified sizes); (b) dynamic compaction: a prescribed
 // contraction of the boundary (the lid descends to the fill height of the
@@ -10,7 +10,7 @@
 // (c) the lid is lifted and the packing relaxes to rest (kinetic/elastic
 // energy ratio below a threshold, background damping on).
 // The poured density is a property of the real powder (measured
-// 0.625-0.680, MODEL.md 2): the generator aims at it; the density at rest
+// 0.625-0.680, docs/model.md §2): the generator aims at it; the density at rest
 // (reported and written in the file) ends lower if the packing cannot stand
 // at that density. Seeded and reproducible (dem/specimen/random.h; results
 // independent of the thread count).

@@ -323,7 +323,7 @@ TEST(LogNormal, MomentsMatchNumericalQuadrature)
 
 TEST(LogNormal, DefaultFitOfTheReferenceSpecimen)
 {
-  // MODEL.md 2: median 3.35 um, sigma_ln 0.6, [1.5, 19.5] um; 1751 particles
+  // docs/model.md §2: median 3.35 um, sigma_ln 0.6, [1.5, 19.5] um; 1751 particles
   // at a poured density 0.665 fill a die of 58 um to ~95 um. The solid volume
   // N (pi/6) E[d^3] over pi R^2 H checks E[d^3] against that fill height.
   const auto   dist   = SizeDistribution::default_log_normal();
