@@ -39,7 +39,7 @@ namespace hotpress::run
     using std::runtime_error::runtime_error;
   };
 
-  constexpr std::uint32_t checkpoint_format_version = 2;
+  constexpr std::uint32_t checkpoint_format_version = 2; // 2: the redesigned run state; DemSystem::State lost modulus_scale
 
   class CheckpointWriter
   {

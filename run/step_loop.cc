@@ -120,9 +120,8 @@ namespace hotpress::run
                                               r.stiffness[dem::top_punch], A, L.dt);
             s.walls().v_top = v_top;
           }
-        // 6. one DEM step
+        // 6. one DEM step (the engine also moves the punch faces by their velocities)
         s.step(L.dt);
-        s.walls().z_top += v_top * L.dt;
         // 7. wall loads for the next exchange
         if (coupled())
           s_.interface.loads.add(s.walls(), s.reactions(), L.current.height, L.dt);
