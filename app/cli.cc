@@ -11,6 +11,7 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -217,9 +218,25 @@ namespace hotpress::app
     return 0;
   }
 
-  int command_material(const CliOptions &)
+  int command_material(const CliOptions &o)
   {
-    std::printf("%s", material::derivation_report(material::derive_niai()).c_str());
+    if (o.positional.empty())
+      {
+        const material::NiAlInputs inputs; // the NiAl table (material/niai_data.h)
+        std::printf("%s", material::report(inputs, material::derive(inputs)).c_str());
+        return 0;
+      }
+    // the derivation a run of the scene uses: the table with the scene's Powder entries
+    const scene::Scene scene = load_or_throw(o, "material");
+    const auto        &p     = scene.powder;
+    std::printf("%s: the derivation with the scene's Powder entries (theoretical density, E(T), "
+                "nu(T), GB width)\n",
+                scene.file.c_str());
+    for (const char *entry : {"surface energy [J/m^2]", "dihedral angle [deg]", "GB diffusion prefactor [m^2/s]",
+                              "atomic volume [m^3]", "activation temperature [degC]"})
+      if (std::find(p.derived.begin(), p.derived.end(), entry) == p.derived.end())
+        std::printf("  Powder/%s is given by the scene, not derived\n", entry);
+    std::printf("\n%s", material::report(p.niai_inputs, material::derive(p.niai_inputs)).c_str());
     return 0;
   }
 
@@ -284,9 +301,13 @@ namespace hotpress::app
        "generated from the declarations in the code. --format prm prints a complete scene file\n"
        "with the documentation as comments; --format short the entries and defaults only.",
        command_params},
-      {"material", "print the NiAl data derived from physical constants", "hotpress material",
+      {"material", "print the NiAl data derived from physical constants",
+       "hotpress material [SCENE] [--set \"Sub/entry=value\" ...]",
        "Prints each derived material value (atomic volume, diffusion prefactor, surface energy,\n"
-       "dihedral angle, ...) with its formula, inputs and the published value (MODEL.md 5).",
+       "dihedral angle, ...) with its formula, inputs and the published value (docs/model.md\n"
+       "section 5), then the tabulated NiAl data with the source of each number. With SCENE, the\n"
+       "derivation that a run of the scene uses: the scene's Powder entries (theoretical density,\n"
+       "E(T), nu(T), GB width) replace the tabulated ones, e.g. Omega follows rho_theo.",
        command_material},
       {"calibrate", "fit the GB activation enthalpy to measured densities",
        "hotpress calibrate SCENE [--output DIR] [--range LOW:HIGH] [--tolerance T] [--set ...] [--force]",

@@ -1,5 +1,5 @@
 // hotpress calibrate: fits the activation enthalpy of grain-boundary
-// diffusion, the model's one fitted parameter (MODEL.md 5), to the measured
+// diffusion, the model's one fitted parameter (docs/model.md section 5), to the measured
 // densities a scene names (subsection Measured data), by minimising the
 // root-mean-square difference between model and measurement at the
 // measured instants. Each evaluation is a run of the scene that stops after

@@ -1,16 +1,17 @@
 #pragma once
-// NiAl material data derived from physical inputs (MODEL.md section 5).
+// NiAl material data derived from physical inputs (docs/model.md section 5).
 //
 // The sintering law needs the mean atomic volume Omega, the pre-exponential
 // factor of grain-boundary diffusion D_0gb, the surface energy gamma_s and
-// the dihedral angle Psi. They are not magic numbers: derive_niai() computes
-// each from the physical inputs below (atomic masses, density, lattice,
-// Debye frequency, activation entropy, shear modulus, Burgers vector,
-// Poisson's ratio, grain-boundary energy, melting point) and
-// derivation_report() prints the derivation with the published value of the
-// reference study beside each result (`hotpress material`).
+// the dihedral angle Psi. They are not magic numbers: derive() computes each
+// from the physical inputs (NiAlInputs, whose defaults are the table of
+// niai_data.h: atomic masses, density, lattice, Debye frequency, activation
+// entropy, shear modulus, Burgers vector, Poisson's ratio, grain-boundary
+// energy, melting point). derive() is the computation alone; report() is the
+// text `hotpress material` prints: the derivation with the published value
+// of the reference study beside each result, then the table of inputs.
 //
-// Formulas (MODEL.md 5; SI units throughout):
+// Formulas (docs/model.md section 5; SI units throughout):
 //   Omega   = (m_Ni + m_Al) / (2 rho_theo)                mean atomic volume
 //   lambda  = 4 r_at/sqrt 3 (bcc), 4 r_at/sqrt 2 (fcc),   lattice parameter
 //             2 r_at (sc), 8 r_at/sqrt 3 (diamond)
@@ -19,7 +20,7 @@
 //   D_0gb   = D'_0 exp(Delta S / R)                       GB diffusion pre-factor
 //   gamma_s = G b / (4 pi (1 - nu))                       surface energy (lower bound)
 //   Psi     = 2 arccos(gamma_gb / (2 gamma_s))            dihedral angle
-//   nu(T)   = 0.307 + 2.15e-5 T[K]                        Poisson's ratio
+//   nu(T)   = nu_0 + nu_1 T[K]                            Poisson's ratio
 //   T_act   = T_m / 2                                     activation of sintering
 //   Brown 1963 / Gust 1985 correlations of GB self-diffusion with T_m
 //   (first guesses of D_0gb and Delta H_gb for the structure).
@@ -49,6 +50,8 @@
 #include <vector>
 
 #include "common/physical_constants.h"
+#include "common/units.h"
+#include "material/niai_data.h"
 
 namespace hotpress::material
 {
@@ -81,8 +84,8 @@ namespace hotpress::material
   double lattice_parameter_from_atomic_radius(CrystalStructure s, double r);
 
   /// One row of the empirical correlations of grain-boundary self-diffusion
-  /// with the melting point (MODEL.md 5): D_0gb [m^2/s] for a boundary width
-  /// of 0.5 nm, Delta H_gb = coefficient * T_m [J/mol].
+  /// with the melting point (docs/model.md section 5): D_0gb [m^2/s] for a
+  /// boundary width of 0.5 nm, Delta H_gb = coefficient * T_m [J/mol].
   struct GbDiffusionCorrelation
   {
     const char *structure;
@@ -94,13 +97,8 @@ namespace hotpress::material
   /// Boundary width the correlations' D_0gb refer to (their delta D_0gb is
   /// what is correlated; D_0gb for another width scales as 0.5 nm / delta_gb).
   inline constexpr double gb_correlation_width = 0.5e-9;
-  /// The fcc, bcc and hcp rows of the table in MODEL.md 5.
+  /// The fcc, bcc and hcp rows of the table in docs/model.md section 5.
   const std::array<GbDiffusionCorrelation, 3> &gb_diffusion_correlations();
-
-  /// Poisson's ratio of NiAl, nu(T) = 0.307 + 2.15e-5 T[K] (MODEL.md 3; 0.343 at 1400 degC).
-  inline constexpr double niai_poisson_ratio_at_0K    = 0.307;
-  inline constexpr double niai_poisson_ratio_slope_K = 2.15e-5; // 1/K
-  double poisson_ratio_niai(double T_K);
 
   /// Where v_s in the Debye frequency comes from (see the file comment).
   enum class SoundVelocitySource
@@ -109,56 +107,98 @@ namespace hotpress::material
     debye_mean_from_elastic_moduli  ///< v_m of isotropic NiAl from E, nu(T), rho
   };
 
-  /// The physical inputs of the derivation (SI units; defaults MODEL.md 5).
+  /// The physical inputs of the derivation, in SI units. The defaults are
+  /// the table `niai` (niai_data.h) converted to SI; a scene replaces the
+  /// ones its Powder subsection gives (theoretical density, E(T), nu(T),
+  /// delta_gb).
   struct NiAlInputs
   {
     // --- atomic volume -----------------------------------------------------
-    double atomic_mass_Ni_u = 58.69;  ///< atomic mass of Ni [u]
-    double atomic_mass_Al_u = 26.98;  ///< atomic mass of Al [u]
-    /// Atomic mass unit [kg]; MODEL.md rounds it to 1.66e-27 kg (the CODATA value is 1.66054e-27).
-    double atomic_mass_unit = constants::atomic_mass_unit_model;
-    double theoretical_density = 5910.0; ///< rho_theo of fully dense NiAl at 20 degC [kg/m^3]
+    double atomic_mass_Ni_u = niai.atomic_mass_Ni.value; ///< atomic mass of Ni [u]
+    double atomic_mass_Al_u = niai.atomic_mass_Al.value; ///< atomic mass of Al [u]
+    /// Atomic mass unit [kg]; docs/model.md section 5 rounds it to 1.66e-27 kg
+    /// (the CODATA value is 1.66054e-27).
+    double atomic_mass_unit    = constants::atomic_mass_unit_model;
+    double theoretical_density = niai.theoretical_density.value; ///< rho_theo at T_room [kg/m^3]
 
     // --- lattice -----------------------------------------------------------
     CrystalStructure structure = CrystalStructure::bcc; ///< B2 NiAl as bcc
-    /// Atomic radius r_at [m], chosen so that 4 r_at/sqrt 3 = 2.887e-10 m,
-    /// the measured lattice parameter of B2 NiAl.
-    double atomic_radius = 1.25e-10;
+    double atomic_radius = niai.atomic_radius.value;  ///< r_at [m]
 
     // --- Debye frequency ---------------------------------------------------
     SoundVelocitySource sound_velocity_source = SoundVelocitySource::given;
-    /// Mean sound velocity v_s [m/s] used when the source is `given`: the
-    /// value implied by the reference's nu_D = 1.27e13 Hz (file comment).
-    double sound_velocity = 4.69e3;
-    /// Young's modulus for the elastic-wave estimate of v_s [Pa] (183 GPa at
-    /// room temperature, MODEL.md 3), at the temperature below.
-    double sound_young_modulus = 183.0e9;
-    double sound_temperature   = 293.15; ///< [K]; nu from the Poisson law at this T
+    /// Mean sound velocity v_s [m/s] used when the source is `given`.
+    double sound_velocity = niai.sound_velocity.value;
+    /// Young's modulus for the elastic-wave estimate of v_s [Pa], at the
+    /// temperature below (E at room temperature, docs/model.md section 3).
+    double sound_young_modulus = units::GPa(niai.youngs_modulus_room.value);
+    double sound_temperature   = units::celsius_to_kelvin(niai.room_temperature.value); ///< [K]
 
     // --- diffusion -----------------------------------------------------------
-    double activation_entropy_over_R = 3.5; ///< Delta S / R (Delta S = 3.5 R)
-    double grain_boundary_width      = 0.5e-9; ///< delta_gb [m]
+    double activation_entropy_over_R = niai.activation_entropy_over_R.value; ///< Delta S / R
+    double grain_boundary_width      = units::nanometre(niai.gb_width.value); ///< delta_gb [m]
 
-    // --- surface energy and dihedral angle (at 1400 degC) ------------------
-    double shear_modulus         = 52.0e9;  ///< G at 1400 degC [Pa]
-    double burgers_vector        = 2.5e-10; ///< b [m]
-    double poisson_ratio         = 0.34;    ///< nu at 1400 degC, in gamma_s
-    double grain_boundary_energy = 0.94;    ///< gamma_gb [J/m^2]
+    // --- surface energy and dihedral angle (at T_hot) ------------------------
+    double shear_modulus         = units::GPa(niai.shear_modulus_hot.value); ///< G [Pa]
+    double burgers_vector        = niai.burgers_vector.value;                ///< b [m]
+    double poisson_ratio         = niai.poisson_ratio_hot.value;   ///< nu at T_hot, in gamma_s
+    double grain_boundary_energy = niai.gb_energy.value;           ///< gamma_gb [J/m^2]
 
     // --- temperatures --------------------------------------------------------
-    double melting_temperature = 1911.0; ///< T_m [K]
-    double poisson_ratio_at_0K       = niai_poisson_ratio_at_0K;    ///< nu(T) = a + b T: a
-    double poisson_ratio_slope       = niai_poisson_ratio_slope_K;  ///< b [1/K]
-    double poisson_check_temperature = 1673.15; ///< [K] (1400 degC), where nu(T) is compared with nu
+    double melting_temperature = niai.melting_temperature.value; ///< T_m [K]
+    double poisson_ratio_at_0K = niai.poisson_ratio_0.value;     ///< nu(T) = a + b T: a
+    double poisson_ratio_slope = niai.poisson_ratio_1.value;     ///< b [1/K]
+    /// Where nu(T) is compared with the published nu [K] (T_hot).
+    double poisson_check_temperature = units::celsius_to_kelvin(niai.hot_temperature.value);
   };
 
-  /// One derived quantity, as printed by derivation_report().
+  /// The derived values (SI, except the dihedral angle in degrees): what
+  /// derive() computes, with the intermediate results the report shows.
+  struct NiAlDerivation
+  {
+    double atomic_volume          = 0; ///< Omega [m^3]
+    double lattice_parameter      = 0; ///< lambda [m]
+    int    atoms_per_cell         = 0; ///< N_a
+    double unit_cell_volume       = 0; ///< V_u = lambda^3 [m^3]
+    double sound_velocity         = 0; ///< v_s used in nu_D [m/s]
+    double debye_frequency        = 0; ///< nu_D [Hz]
+    double debye_temperature      = 0; ///< theta_D = h nu_D / k_B [K]
+    double correlation_factor     = 0; ///< f [-]
+    double lattice_prefactor      = 0; ///< D'_0 [m^2/s]
+    double gb_diffusion_prefactor = 0; ///< D_0gb [m^2/s]
+    double surface_energy         = 0; ///< gamma_s [J/m^2]
+    double dihedral_angle_deg     = 0; ///< Psi [deg]
+    double poisson_ratio_hot      = 0; ///< nu(T_check) [-]
+    double activation_temperature = 0; ///< T_act [K]
+    /// Brown 1963 / Gust 1985 first guesses (NaN without a row for the structure).
+    double brown_D0gb = 0, brown_dH_gb = 0, gust_D0gb = 0, gust_dH_gb = 0;
+
+    // Cross-check of the Debye frequency from elastic waves (always computed).
+    double sound_poisson_ratio         = 0; ///< nu(T_sound) [-]
+    double longitudinal_sound_velocity = 0; ///< v_l [m/s]
+    double transverse_sound_velocity   = 0; ///< v_t [m/s]
+    double debye_mean_sound_velocity   = 0; ///< v_m [m/s]
+    double debye_frequency_elastic     = 0; ///< nu_D from v_m [Hz]
+    double debye_temperature_elastic   = 0; ///< theta_D from v_m [K]
+    double implied_sound_velocity      = 0; ///< v_s that gives the published nu_D [m/s]
+  };
+
+  /// Computes every derived value from @p inputs (no text). Throws
+  /// std::invalid_argument naming the input when one is outside its physical
+  /// range (masses, density, radius, moduli, widths, temperatures <= 0; nu
+  /// outside (-1, 0.5); gamma_gb > 2 gamma_s, where no dihedral angle exists).
+  NiAlDerivation derive(const NiAlInputs &inputs = {});
+
+  /// derive(NiAlInputs{}), computed once: the derived defaults of PowderMaterial.
+  const NiAlDerivation &default_derivation();
+
+  /// One derived quantity as report() prints it.
   struct DerivedValue
   {
     std::string symbol;  ///< ASCII symbol, e.g. "D_0gb"
     std::string name;    ///< what it is
     std::string unit;    ///< unit of value and published
-    std::string formula; ///< the formula, in the symbols of MODEL.md 5
+    std::string formula; ///< the formula, in the symbols of docs/model.md section 5
     double      value     = std::numeric_limits<double>::quiet_NaN();
     double      published = std::numeric_limits<double>::quiet_NaN(); ///< NaN if none
     std::string inputs_text; ///< the inputs with their values and units
@@ -169,49 +209,12 @@ namespace hotpress::material
     double relative_difference() const { return (value - published) / published; }
   };
 
-  /// The derivation: every quantity of MODEL.md 5 that the model derives.
-  struct NiAlDerivation
-  {
-    NiAlInputs inputs;
-
-    DerivedValue atomic_volume;        ///< Omega [m^3]
-    DerivedValue lattice_parameter;    ///< lambda [m]
-    DerivedValue unit_cell_volume;     ///< V_u = lambda^3 [m^3], with N_a atoms
-    DerivedValue sound_velocity;       ///< v_s used in nu_D [m/s]
-    DerivedValue debye_frequency;      ///< nu_D [Hz]
-    DerivedValue debye_temperature;    ///< theta_D = h nu_D / k_B [K]
-    DerivedValue correlation_factor;   ///< f [-]
-    DerivedValue lattice_prefactor;    ///< D'_0 [m^2/s]
-    DerivedValue gb_diffusion_prefactor; ///< D_0gb [m^2/s]
-    DerivedValue surface_energy;       ///< gamma_s [J/m^2]
-    DerivedValue dihedral_angle;       ///< Psi [deg]
-    DerivedValue poisson_ratio_hot;    ///< nu(T_check) [-]
-    DerivedValue activation_temperature; ///< T_act [K]
-    DerivedValue brown_D0gb;           ///< Brown 1963 first guess [m^2/s]
-    DerivedValue brown_dH_gb;          ///< Brown 1963 first guess [J/mol]
-    DerivedValue gust_D0gb;            ///< Gust 1985 first guess [m^2/s]
-    DerivedValue gust_dH_gb;           ///< Gust 1985 first guess [J/mol]
-
-    // Cross-check of the Debye frequency from elastic waves (always computed).
-    DerivedValue longitudinal_sound_velocity; ///< v_l [m/s]
-    DerivedValue transverse_sound_velocity;   ///< v_t [m/s]
-    DerivedValue debye_mean_sound_velocity;   ///< v_m [m/s]
-    DerivedValue debye_frequency_elastic;     ///< nu_D from v_m [Hz]
-    DerivedValue debye_temperature_elastic;   ///< theta_D from v_m [K]
-    DerivedValue implied_sound_velocity;      ///< v_s that gives the published nu_D [m/s]
-
-    /// The values in report order (the model's chain first, then the cross-check).
-    std::vector<DerivedValue> values() const;
-  };
-
-  /// Computes every derived value from @p inputs. Throws std::invalid_argument
-  /// naming the input when one is outside its physical range (masses,
-  /// density, radius, moduli, widths, temperatures <= 0; nu outside
-  /// (-1, 0.5); gamma_gb > 2 gamma_s, where no dihedral angle exists).
-  NiAlDerivation derive_niai(const NiAlInputs &inputs = {});
+  /// The values of @p derivation in report order (the model's chain first,
+  /// then the cross-check), each with its formula, inputs and published value.
+  std::vector<DerivedValue> report_values(const NiAlInputs &inputs, const NiAlDerivation &derivation);
 
   /// Human-readable, aligned text: for each value its symbol, name, result
   /// with unit, published value and relative difference, then the formula,
-  /// the inputs with units and any note.
-  std::string derivation_report(const NiAlDerivation &derivation);
+  /// the inputs with units and any note; then the table of niai_data.h.
+  std::string report(const NiAlInputs &inputs, const NiAlDerivation &derivation);
 } // namespace hotpress::material

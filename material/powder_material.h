@@ -1,6 +1,6 @@
 #pragma once
-// Temperature-dependent properties of the powder (NiAl by default; MODEL.md
-// 3 and 5). SI units throughout; temperatures in kelvin.
+// Temperature-dependent properties of the powder (NiAl by default;
+// docs/model.md sections 3 and 5). SI units throughout; temperatures in kelvin.
 //
 //   E(T)         table (default 183 GPa at 20 degC, 150 GPa at 1400 degC, linear)
 //   nu(T)        = nu_0 + nu_1 T[K]        (0.307 + 2.15e-5 T: 0.343 at 1673 K)
@@ -8,9 +8,17 @@
 //   rho_theo(T)  = rho_theo0 / (1 + alpha (T - T0))^3
 //   D_gb(T)      = D_0gb exp(-dH_gb / (R T))
 //   D_eff(T)     = D_gb delta_gb Omega / (k_B T)
+//
+// The defaults are NiAl's: the tabulated values of material/niai_data.h in SI,
+// and the derived ones (gamma_s, Psi, D_0gb, Omega, T_act) from
+// derive(NiAlInputs{}). A scene's Powder subsection converts its entries with
+// the same functions (youngs_modulus_from_celsius_GPa, dihedral_angle_from_deg,
+// common/units.h), so the defaults of a scene give this struct's defaults.
 
 #include "common/physical_constants.h"
 #include "common/piecewise_linear.h"
+#include "common/units.h"
+#include "material/niai_material.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -18,22 +26,46 @@
 
 namespace hotpress::material
 {
+  /// E(T) [Pa] over T [K] from a table over T [degC] with E [GPa].
+  inline PiecewiseLinear youngs_modulus_from_celsius_GPa(const PiecewiseLinear &celsius_GPa)
+  {
+    return celsius_GPa.transformed(1.0, units::zero_celsius_K, 1e9, 0.0); // degC:GPa -> K:Pa
+  }
+
+  /// NiAl's E(T) table in degC:GPa (the rows E(T_room), E(T_hot) of niai_data.h).
+  inline PiecewiseLinear niai_youngs_modulus_celsius_GPa()
+  {
+    return PiecewiseLinear({{niai.room_temperature.value, niai.youngs_modulus_room.value},
+                            {niai.hot_temperature.value, niai.youngs_modulus_hot.value}});
+  }
+
+  /// The same table as a scene entry writes it, "20:183, 1400:150" (the literals of niai_data.h).
+  inline std::string niai_youngs_modulus_text()
+  {
+    return std::string(niai.room_temperature.text) + ":" + niai.youngs_modulus_room.text + ", " +
+           niai.hot_temperature.text + ":" + niai.youngs_modulus_hot.text;
+  }
+
+  /// Psi [rad] from degrees (the unit of the derivation and of the scene entry).
+  inline double dihedral_angle_from_deg(const double deg) { return deg * M_PI / 180.0; }
+
   struct PowderMaterial
   {
-    PiecewiseLinear youngs_modulus{PiecewiseLinear({{293.15, 183.0e9}, {1673.15, 150.0e9}})}; ///< E(T) [Pa], T in K
-    double poisson_ratio_0         = 0.307;     ///< nu(T) = nu_0 + nu_1 T [-]
-    double poisson_ratio_1         = 2.15e-5;   ///< [1/K]
-    double thermal_expansion       = 11.5e-6;   ///< alpha [1/K]
-    double reference_temperature   = 293.15;    ///< T0 at which radii are r0 [K]
-    double theoretical_density     = 5910.0;    ///< rho_theo at T0 [kg/m^3]
-    double surface_energy          = 1.57;      ///< gamma_s [J/m^2]
-    double dihedral_angle          = 145.0 * M_PI / 180.0; ///< Psi [rad]
-    double gb_diffusion_prefactor  = 2.55e-5;   ///< D_0gb [m^2/s]
-    double gb_activation_enthalpy  = 171.4e3;   ///< dH_gb [J/mol] (fitted on process I: hotpress calibrate, rms 0.031)
-    double gb_width                = 0.5e-9;    ///< delta_gb [m]
-    double atomic_volume           = 1.20e-29;  ///< Omega [m^3]
-    double activation_temperature  = 955.5;     ///< T_act [K] (T_m/2)
-    double bond_strength           = 100.0e6;   ///< sigma_b [Pa]
+    PiecewiseLinear youngs_modulus = youngs_modulus_from_celsius_GPa(niai_youngs_modulus_celsius_GPa()); ///< E(T) [Pa], T in K
+    double poisson_ratio_0         = niai.poisson_ratio_0.value;     ///< nu(T) = nu_0 + nu_1 T [-]
+    double poisson_ratio_1         = niai.poisson_ratio_1.value;     ///< [1/K]
+    double thermal_expansion       = niai.thermal_expansion.value;   ///< alpha [1/K]
+    /// T0 at which radii are r0 [K]; a scene sets it to Process/room temperature.
+    double reference_temperature   = units::celsius_to_kelvin(niai.room_temperature.value);
+    double theoretical_density     = niai.theoretical_density.value; ///< rho_theo at T0 [kg/m^3]
+    double surface_energy          = default_derivation().surface_energy;        ///< gamma_s [J/m^2]
+    double dihedral_angle          = dihedral_angle_from_deg(default_derivation().dihedral_angle_deg); ///< Psi [rad]
+    double gb_diffusion_prefactor  = default_derivation().gb_diffusion_prefactor; ///< D_0gb [m^2/s]
+    double gb_activation_enthalpy  = units::kJ_per_mol(niai.gb_activation_enthalpy.value); ///< dH_gb [J/mol]
+    double gb_width                = units::nanometre(niai.gb_width.value);      ///< delta_gb [m]
+    double atomic_volume           = default_derivation().atomic_volume;         ///< Omega [m^3]
+    double activation_temperature  = default_derivation().activation_temperature; ///< T_act [K] (T_m/2)
+    double bond_strength           = units::MPa(niai.bond_strength.value);       ///< sigma_b [Pa]
 
     double E(const double T) const { return youngs_modulus(T); }
     double nu(const double T) const { return poisson_ratio_0 + poisson_ratio_1 * T; }

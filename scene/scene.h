@@ -25,6 +25,7 @@
 #include "dem/specimen/size_distribution.h"
 #include "dem/specimen/specimen_generator.h"
 #include "fem/tooling_parameters.h"
+#include "material/niai_material.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -102,15 +103,25 @@ namespace hotpress::scene
 
   struct PowderParameters
   {
+    /// The powder of the run. reference_temperature comes from
+    /// Process/room temperature (link_sections()).
     material::PowderMaterial material;
-    /// Which values were derived from physics (for the summary).
+    /// The inputs of the derivation: the NiAl table's, with the entries of
+    /// this subsection that enter it (theoretical density, E(T), nu(T), GB width).
+    material::NiAlInputs niai_inputs;
+    /// The 'derived' entries this scene leaves derived (the others it gives).
     std::vector<std::string> derived;
     static void declare(dealii::ParameterHandler &prm);
+    /// Reads subsection Powder and derives what is 'derived' from niai_inputs.
     void        parse(const dealii::ParameterHandler &prm);
+    /// Checks the material once every value is in (after link_sections()).
+    void        validate() const;
   };
 
   /// Contact, Sintering, Time integration and Pressure control subsections,
-  /// mapped onto the DEM engine's parameter structs.
+  /// mapped onto the DEM engine's parameter structs. dem.integration.threads
+  /// (Run/threads) and dem.die_wall, dem.punch (subsection Die) come from
+  /// other subsections (link_sections()).
   struct DemSectionParameters
   {
     dem::DemParameters              dem;
@@ -133,9 +144,10 @@ namespace hotpress::scene
     /// Tooling-only runs: radial stress on the bore as a fraction of the
     /// axial stress (the lateral stress ratio of a powder, K0).
     double        tooling_radial_stress_ratio = 0.5;
+    dem::WallMaterial die_wall; ///< the bore as the particles' contact partner
+    dem::WallMaterial punch;    ///< the punch faces as the particles' contact partners
     static void   declare(dealii::ParameterHandler &prm);
-    /// Also fills the wall materials of @p dem.
-    void parse(const dealii::ParameterHandler &prm, dem::DemParameters &dem);
+    void          parse(const dealii::ParameterHandler &prm);
   };
 
   enum class CouplingScheme
@@ -151,7 +163,6 @@ namespace hotpress::scene
     double         tolerance       = 1e-6;  ///< interface residual (bore strain) [-]
     unsigned       max_iterations  = 20;
     unsigned       anderson_depth  = 3;
-    double         real_compact_height = 5e-3; ///< H_real0 [m] (= Tooling/Geometry)
     static void    declare(dealii::ParameterHandler &prm);
     void           parse(const dealii::ParameterHandler &prm);
   };
@@ -203,6 +214,13 @@ namespace hotpress::scene
 
   /// Declares every subsection (also used by 'hotpress params').
   void declare_scene(dealii::ParameterHandler &prm);
+
+  /// The values one subsection gives another, passed in this one place after
+  /// every subsection is parsed (each parse() reads its own subsection only):
+  ///   Process/room temperature -> powder.material.reference_temperature (radii are r0 there)
+  ///   Run/threads              -> dem.dem.integration.threads
+  ///   Die (walls)              -> dem.dem.die_wall, dem.dem.punch
+  void link_sections(Scene &scene);
 
   /// Reads, validates and converts a scene file; each override is
   /// "Subsection/Sub/entry=value" and goes through the same validation.

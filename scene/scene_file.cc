@@ -1,7 +1,8 @@
 // Reading a scene file: ParameterHandler parsing with one clear message per
 // error (file, line, subsection, entry, value, what is allowed, and the
 // nearest declared name for a misspelling), overrides through the same
-// validation, conversion to SI, and checks across subsections.
+// validation, conversion to SI (each subsection on its own), the values one
+// subsection gives another (link_sections), and checks across subsections.
 
 #include "common/csv.h"
 #include "common/text.h"
@@ -216,6 +217,17 @@ namespace hotpress::scene
     MeasuredDataParameters::declare(prm);
   }
 
+  void link_sections(Scene &scene)
+  {
+    // the powder's radii are r0 at the process's room temperature
+    scene.powder.material.reference_temperature = scene.process.schedule.room_temperature;
+    // the DEM force loop runs on the run's threads
+    scene.dem.dem.integration.threads = scene.run.threads;
+    // the die bore and the punch faces are the particles' wall contact partners
+    scene.dem.dem.die_wall = scene.die.die_wall;
+    scene.dem.dem.punch    = scene.die.punch;
+  }
+
   bool Scene::can_sinter() const
   {
     if (!needs_particles() || !dem.dem.sintering.enabled)
@@ -289,17 +301,20 @@ namespace hotpress::scene
     scene.directory = std::filesystem::absolute(filename).parent_path().lexically_normal().string();
     try
       {
+        // each subsection on its own ...
         scene.run.parse(prm);
         scene.specimen.parse(prm, scene.directory);
         scene.process.parse(prm);
         scene.powder.parse(prm);
         scene.dem.parse(prm);
-        scene.die.parse(prm, scene.dem.dem);
+        scene.die.parse(prm);
         scene.tooling.parse(prm);
         scene.coupling.parse(prm);
-        scene.coupling.real_compact_height = scene.tooling.geometry.compact_height;
         scene.output.parse(prm);
         scene.measured.parse(prm, scene.directory);
+        // ... then what they give each other, and the checks that need it
+        link_sections(scene);
+        scene.powder.validate();
       }
     catch (const InputError &e)
       {

@@ -6,10 +6,9 @@
 #include "common/units.h"
 #include "common/text.h"
 #include "scene/scene.h"
+#include "scene/scene_section.h"
 
 #include <algorithm>
-
-#include <filesystem>
 
 namespace hotpress::scene
 {
@@ -69,24 +68,6 @@ namespace hotpress::scene
       return c;
     }
 
-    /// Path-based reading of one subsection (ParameterHandler's const getters).
-    struct Section
-    {
-      const ParameterHandler  &prm;
-      std::vector<std::string> path;
-      std::string text(const std::string &e) const { return prm.get(path, e); }
-      double      number(const std::string &e) const { return prm.get_double(path, e); }
-      long        integer(const std::string &e) const { return prm.get_integer(path, e); }
-      bool        flag(const std::string &e) const { return prm.get_bool(path, e); }
-    };
-
-    std::string resolve(const std::string &file, const std::string &dir)
-    {
-      if (file.empty())
-        return file;
-      const std::filesystem::path p(file);
-      return p.is_absolute() ? p.string() : (std::filesystem::path(dir) / p).lexically_normal().string();
-    }
   } // namespace
 
   // ---------------------------------------------------------------- Run
@@ -128,7 +109,7 @@ namespace hotpress::scene
     prm.declare_entry("particles", "1751", Integer(1, 5000000), "Number of particles.");
     prm.declare_entry("die diameter [um]", "58", P::positive(1e6, "um"), "Diameter of the die bore.");
     P::declare_choice(prm, "size distribution", "log-normal", distributions(),
-                      "Particle size distribution (MODEL.md 2):");
+                      "Particle size distribution (docs/model.md section 2):");
     prm.declare_entry("median diameter [um]", "3.35", P::positive(1e4, "um"), "Log-normal number median.");
     prm.declare_entry("sigma ln", "0.6", P::positive(5, ""), "Log-normal standard deviation of ln d.");
     prm.declare_entry("minimum diameter [um]", "1.5", P::positive(1e4, "um"), "Truncation below.");
@@ -200,7 +181,7 @@ namespace hotpress::scene
   void ProcessParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Process");
-    P::declare_choice(prm, "schedule", "hot pressing", schedule_kinds(), "The temperature/pressure history (MODEL.md 1):");
+    P::declare_choice(prm, "schedule", "hot pressing", schedule_kinds(), "The temperature/pressure history (docs/model.md section 1):");
     prm.declare_entry("room temperature [degC]", "20", P::in_range(-50, 100, "degC"),
                       "Temperature of loading and at which radii are the reference radii.");
     prm.declare_entry("pressure [MPa]", "30", P::non_negative(2000, "MPa"),
@@ -271,7 +252,7 @@ namespace hotpress::scene
   {
     prm.enter_subsection("Die");
     P::declare_choice(prm, "bore expansion", "graphite", bore_expansions(),
-                      "How the bore radius follows the temperature in a rigid-die (mode = dem) run (MODEL.md 7):");
+                      "How the bore radius follows the temperature in a rigid-die (mode = dem) run (docs/model.md section 7):");
     prm.declare_entry("bore CTE [1/K]", "3e-6", P::in_range(-1e-4, 1e-4, "1/K"),
                       "Mean thermal expansion coefficient of the bore when 'bore expansion' = constant.");
     prm.declare_entry("wall friction coefficient", "0.2", P::non_negative(2, ""),
@@ -289,25 +270,25 @@ namespace hotpress::scene
     prm.leave_subsection();
   }
 
-  void DieParameters::parse(const ParameterHandler &prm, dem::DemParameters &dem)
+  void DieParameters::parse(const ParameterHandler &prm)
   {
     const Section s{prm, {"Die"}};
     bore_expansion = bore_expansions().parse(s.text("bore expansion"));
     bore_cte       = s.number("bore CTE [1/K]");
     tooling_radial_stress_ratio = s.number("tooling-only radial stress ratio");
-    dem.die_wall.friction = s.number("wall friction coefficient");
-    dem.punch.friction    = s.number("punch friction coefficient");
+    die_wall.friction = s.number("wall friction coefficient");
+    punch.friction    = s.number("punch friction coefficient");
     const auto   E  = P::get_keyword_or_number(s.text("wall Young's modulus [GPa]"), "rigid");
     const double Ew = E ? units::GPa(*E) : INFINITY;
-    dem.die_wall.youngs_modulus = dem.punch.youngs_modulus = Ew;
-    dem.die_wall.poisson_ratio = dem.punch.poisson_ratio = s.number("wall Poisson's ratio");
+    die_wall.youngs_modulus = punch.youngs_modulus = Ew;
+    die_wall.poisson_ratio = punch.poisson_ratio = s.number("wall Poisson's ratio");
   }
 
   // ---------------------------------------------------------------- Coupling
   void CouplingParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Coupling");
-    P::declare_choice(prm, "scheme", "staggered", coupling_schemes(), "How DEM and FEM exchange (MODEL.md 9):");
+    P::declare_choice(prm, "scheme", "staggered", coupling_schemes(), "How DEM and FEM exchange (docs/model.md section 9):");
     prm.declare_entry("interval [s]", "30", P::positive(1e6, "s"),
                       "Simulated time between exchanges; the DEM die radius is interpolated in between.");
     prm.declare_entry("tolerance", "1e-8", P::positive(1, ""),

@@ -168,6 +168,42 @@ TEST(Cli, HelpForEveryCommand)
   EXPECT_TRUE(contains(bad.output, "unknown command 'frobnicate'"));
 }
 
+TEST(Cli, MaterialPrintsTheDerivationAndTheTable)
+{
+  const Result r = run_hotpress({"material"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char *s : {"(docs/model.md section 5)", "Omega", "D_0gb", "gamma_s", "Psi", "T_act",
+                        "rho_theo = 5910 kg/m^3", "tabulated NiAl data", "11.5e-6 1/K", "171.4 kJ/mol"})
+    EXPECT_TRUE(contains(r.output, s)) << s;
+  // with a scene: the scene's Powder entries enter the derivation (Omega follows rho_theo)
+  const std::string scene = write_scene("material", base_scene() +
+                                                      "subsection Powder\n  set surface energy [J/m^2] = 1.6\nend\n");
+  const Result      s = run_hotpress({"material", scene, "--set", "Powder/theoretical density [kg/m^3]=6000"});
+  EXPECT_EQ(s.code, 0) << s.output;
+  EXPECT_TRUE(contains(s.output, "rho_theo = 6000 kg/m^3")) << s.output;
+  EXPECT_TRUE(contains(s.output, "1.185e-29 m^3")) << s.output; // 85.67 u / (2 * 6000 kg/m^3)
+  EXPECT_TRUE(contains(s.output, "Powder/surface energy [J/m^2] is given by the scene")) << s.output;
+  // a bad scene is refused like by every other command
+  EXPECT_EQ(run_hotpress({"material", scene, "--set", "Powder/theoretical density [kg/m^3]=-1"}).code, 2);
+  fs::remove(scene);
+}
+
+TEST(Cli, NoOutputCitesTheModelFileOutsideTheRepository)
+{
+  // the documentation the commands print points to docs/model.md
+  std::vector<std::vector<std::string>> commands{{"material"}, {"--help"}};
+  for (const char *format : {"reference", "prm", "short", "json"})
+    commands.push_back({"params", "--format", format});
+  for (const char *c : {"run", "check", "params", "material", "generate", "calibrate", "plot", "bench", "study"})
+    commands.push_back({c, "--help"});
+  for (const auto &args : commands)
+    {
+      const Result r = run_hotpress(args);
+      EXPECT_EQ(r.code, 0) << args[0];
+      EXPECT_FALSE(contains(r.output, "MODEL.md")) << args[0] << (args.size() > 1 ? " " + args[1] : "");
+    }
+}
+
 TEST(Cli, ShortRunWritesTheOutputContractAndRefusesToOverwrite)
 {
   // a short cold compaction: a few minutes of process time
