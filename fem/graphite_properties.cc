@@ -60,20 +60,20 @@ namespace hotpress::fem
                                "E [GPa]", min_youngs_modulus_GPa, max_youngs_modulus_GPa),
                       "Young's modulus E(T) of the graphite [GPa] as a piecewise-linear table "
                       "'T [degC]:E [GPa], ...', constant beyond its ends. Default: isostatic "
-                      "graphite, MODEL.md section 9.");
+                      "graphite, docs/model.md section 9.");
     prm.declare_entry(
         "Poisson's ratio", default_poissons_ratio,
         P::Table("temperature [degC]", min_temperature_C, max_temperature_C, "nu [-]", 0.0,
                  max_poissons_ratio),
         "Poisson's ratio nu(T) of the graphite [-] as a table 'T [degC]:nu, ...'. "
-        "Default: MODEL.md section 9.");
+        "Default: docs/model.md section 9.");
     prm.declare_entry(
         "mean thermal expansion [1/K]", default_mean_thermal_expansion_per_K,
         P::Table("temperature [degC]", min_temperature_C, max_temperature_C, "alpha_mean [1/K]",
                  -max_abs_cte_per_K, max_abs_cte_per_K),
         "Mean (secant) coefficient of thermal expansion alpha_mean(T) [1/K] from "
         "the reference temperature, as a table 'T [degC]:alpha, ...': the free "
-        "thermal strain is alpha_mean(T) (T - T_ref). Default: MODEL.md section 9.");
+        "thermal strain is alpha_mean(T) (T - T_ref). Default: docs/model.md section 9.");
     prm.declare_entry(
         "reference temperature [degC]", number_text(default_reference_temperature_C),
         P::in_range(min_temperature_C, max_temperature_C, "degC"),
@@ -104,7 +104,7 @@ namespace hotpress::fem
 
   double free_thermal_strain(const GraphiteProperties &graphite, const double T_K)
   {
-    // eps_th = alpha_mean(T) (T - T_ref)   (secant CTE, MODEL.md section 9)
+    // eps_th = alpha_mean(T) (T - T_ref)   (secant CTE, docs/model.md section 9)
     return graphite.alpha_mean(T_K) * (T_K - graphite.reference_temperature);
   }
 } // namespace hotpress::fem

@@ -1,7 +1,7 @@
 #pragma once
 // Thermo-elastic properties of the graphite of die and punches (isostatic
 // grade), as piecewise-linear tables of temperature. The defaults are the
-// ranges of MODEL.md section 9: E about 10-11 GPa stiffening slightly with
+// ranges of docs/model.md section 9: E about 10-11 GPa stiffening slightly with
 // temperature, nu about 0.2-0.33, a mean (secant) coefficient of thermal
 // expansion rising from 1.2e-6 1/K at 20 degC to 4.7e-6 1/K at 1400 degC,
 // density 1750-1850 kg/m^3.
@@ -23,7 +23,7 @@ namespace hotpress::fem
   struct GraphiteProperties
   {
     /// Default tables, in the scene-file units (x = temperature [degC]).
-    /// Source: MODEL.md section 9 (isostatic graphite).
+    /// Source: docs/model.md section 9 (isostatic graphite).
     static constexpr const char *default_youngs_modulus_GPa = "20:10.5, 1400:11.5";
     static constexpr const char *default_poissons_ratio     = "20:0.25";
     static constexpr const char *default_mean_thermal_expansion_per_K =
