@@ -7,13 +7,16 @@
 #   tooling_parameters.cc       the "Tooling" scene subsection
 #   tooling_mesh.cc             the three disconnected bodies, ids
 #   tooling_linear_solver.cc    Trilinos direct (Amesos KLU) / CG + ML AMG
-#   tooling_model.cc            setup, assembly, solve, interface quantities
+#   tooling_model_setup.cc      construction, setup_system(): dofs, supports,
+#                               sparsity, geometry-only tables and load vectors
+#   tooling_model.cc            assembly, solve, interface quantities, probes
 #   tooling_model_output.cc     DataOut (.vtu) of the deformed tooling
 add_library(hotpress_fem
   graphite_properties.cc
   tooling_parameters.cc
   tooling_mesh.cc
   tooling_linear_solver.cc
+  tooling_model_setup.cc
   tooling_model.cc
   tooling_model_output.cc
 )

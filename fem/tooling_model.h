@@ -188,7 +188,14 @@ namespace hotpress::fem
     void print_timing_summary() const;
 
   private:
+    // setup_system() in its steps (tooling_model_setup.cc), in this order
     void            setup_system();
+    void            setup_dofs();
+    void            setup_constraints();
+    void            setup_matrix_and_vectors();
+    void            setup_stress_tables();
+    void            assemble_geometry_loads();
+    // each step (tooling_model.cc)
     void            assemble_system(double nu);
     void            assemble_band_loads(double band_bottom, double band_top);
     unsigned int    solve();
