@@ -98,22 +98,19 @@ namespace hotpress::scene
 
     // 'derived' entries take the derivation's value, numbers replace it.
     derived.clear();
-    auto pick = [&](const std::string &entry, const double derived_value) {
-      const auto given = P::get_keyword_or_number(s.text(entry), "derived");
-      if (!given)
+    auto given = [&](const std::string &entry) {
+      const auto number = P::get_keyword_or_number(s.text(entry), "derived");
+      if (!number)
         derived.push_back(entry);
-      return given ? *given : derived_value;
+      return number;
     };
-    m.surface_energy         = pick("surface energy [J/m^2]", d.surface_energy);
-    m.dihedral_angle         = material::dihedral_angle_from_deg(pick("dihedral angle [deg]", d.dihedral_angle_deg));
-    m.gb_diffusion_prefactor = pick("GB diffusion prefactor [m^2/s]", d.gb_diffusion_prefactor);
-    m.atomic_volume          = pick("atomic volume [m^3]", d.atomic_volume);
-    {
-      const auto given = P::get_keyword_or_number(s.text("activation temperature [degC]"), "derived");
-      if (!given)
-        derived.push_back("activation temperature [degC]");
-      m.activation_temperature = given ? units::celsius_to_kelvin(*given) : d.activation_temperature;
-    }
+    m.surface_energy = given("surface energy [J/m^2]").value_or(d.surface_energy);
+    m.dihedral_angle =
+      material::dihedral_angle_from_deg(given("dihedral angle [deg]").value_or(d.dihedral_angle_deg));
+    m.gb_diffusion_prefactor = given("GB diffusion prefactor [m^2/s]").value_or(d.gb_diffusion_prefactor);
+    m.atomic_volume          = given("atomic volume [m^3]").value_or(d.atomic_volume);
+    const auto T_act         = given("activation temperature [degC]");
+    m.activation_temperature = T_act ? units::celsius_to_kelvin(*T_act) : d.activation_temperature;
   }
 
   void PowderParameters::validate() const
