@@ -8,8 +8,7 @@
 #include "scene/specimen_source.h"
 #include "material/niai_material.h"
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include "common/json.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -87,26 +86,25 @@ namespace hotpress::app
 
     /// The reference listing: each subsection, and each entry with its
     /// default, what is allowed and its documentation, walked from
-    /// ParameterHandler's own JSON listing of the declarations.
-    void print_reference(const boost::property_tree::ptree &node, const std::string &indent)
+    /// ParameterHandler's own JSON listing of the declarations (in its order).
+    void print_reference(const Json::Tree &node, const std::string &indent)
     {
-      for (const auto &[name, child] : node)
-        {
-          if (child.count("default_value"))
-            {
-              std::printf("%sset %s = %s\n", indent.c_str(), name.c_str(),
-                          child.get<std::string>("default_value").c_str());
-              std::string doc = child.get<std::string>("documentation", "");
-              std::string line;
-              std::istringstream in(doc);
-              while (std::getline(in, line))
-                std::printf("%s    %s\n", indent.c_str(), line.c_str());
-              std::printf("%s    allowed: %s\n", indent.c_str(),
-                          child.get<std::string>("pattern_description", "").c_str());
-            }
-        }
-      for (const auto &[name, child] : node)
-        if (!child.count("default_value"))
+      auto text = [](const Json::Tree &entry, const char *key) {
+        const auto it = entry.find(key);
+        return it != entry.end() && it->is_string() ? it->get<std::string>() : std::string();
+      };
+      for (const auto &[name, child] : node.items())
+        if (child.is_object() && child.contains("default_value"))
+          {
+            std::printf("%sset %s = %s\n", indent.c_str(), name.c_str(), text(child, "default_value").c_str());
+            std::string        line;
+            std::istringstream in(text(child, "documentation"));
+            while (std::getline(in, line))
+              std::printf("%s    %s\n", indent.c_str(), line.c_str());
+            std::printf("%s    allowed: %s\n", indent.c_str(), text(child, "pattern_description").c_str());
+          }
+      for (const auto &[name, child] : node.items())
+        if (child.is_object() && !child.contains("default_value"))
           {
             std::printf("%ssubsection %s\n", indent.c_str(), name.c_str());
             print_reference(child, indent + "  ");
@@ -208,12 +206,10 @@ namespace hotpress::app
       {
         std::stringstream js;
         prm.print_parameters(js, dealii::ParameterHandler::JSON);
-        boost::property_tree::ptree tree;
-        boost::property_tree::read_json(js, tree);
-        print_reference(tree, "");
+        print_reference(Json::raw(js.str()), "");
       }
     else
-      throw std::invalid_argument("--format must be reference, prm or short");
+      throw std::invalid_argument("--format must be reference, prm, short or json");
     return 0;
   }
 
@@ -279,7 +275,7 @@ namespace hotpress::app
        "Exit code 0 and one line if it is valid; otherwise one message naming the file,\n"
        "the entry, the value and what is allowed, and exit code 1.",
        command_check},
-      {"params", "print the documented parameter reference", "hotpress params [--format reference|prm|short]",
+      {"params", "print the documented parameter reference", "hotpress params [--format reference|prm|short|json]",
        "Prints every subsection and entry with its default, documentation and allowed values,\n"
        "generated from the declarations in the code. --format prm prints a complete scene file\n"
        "with the documentation as comments; --format short the entries and defaults only.",

@@ -7,7 +7,6 @@ add_library(hotpress_viz
   particle_vtk_writer.cc
   pvd_series.cc
   run_visualization.cc
-  json_reader.cc
   gnuplot.cc
   run_plots.cc
 )

@@ -1,7 +1,7 @@
 #include "viz/run_plots.h"
 
 #include "viz/gnuplot.h"
-#include "viz/json_reader.h"
+#include "common/json.h"
 
 #include <algorithm>
 #include <cctype>
@@ -125,7 +125,7 @@ namespace hotpress::viz
       const std::string file = (fs::path(run_dir) / "summary.json").string();
       if (!fs::exists(file))
         return notes.push_back("density: no summary.json (no measured points)"), "";
-      JsonValue summary;
+      Json summary;
       try
         {
           summary = read_json_file(file);
@@ -134,22 +134,22 @@ namespace hotpress::viz
         {
           return notes.push_back(std::string("density: summary.json unreadable (") + e.what() + ")"), "";
         }
-      const JsonValue &points = summary["model_vs_measurement"]["points"];
-      if (!points.is_array() || points.size() == 0)
+      const Json::Tree::json_pointer where("/model_vs_measurement/points");
+      if (!summary.contains(where) || !summary.at(where).is_array() || summary.at(where).empty())
         return ""; // the scene names no measured data: nothing to note
-      const double h0 = summary["results"]["heating_start_s"].number(NAN);
+      const Json::Tree &points = summary.at(where);
+      const double      h0     = number_at(summary, "/results/heating_start_s", NAN);
       if (!std::isfinite(h0))
         return notes.push_back("density: results.heating_start_s missing or null in summary.json "
                                "(heating never started?): measured points left out"),
                "";
       std::string block = "$measured << EOD\n";
       std::size_t n     = 0;
-      for (std::size_t k = 0; k < points.size(); ++k)
+      for (const Json::Tree &p : points)
         {
-          const JsonValue &p   = points[k];
-          const double     t   = p["t_heating_min"].number(NAN);
-          const double     rho = p["measured_relative_density"].number(NAN);
-          const double     mod = p["model_relative_density"].number(NAN);
+          const double t   = number_at(p, "/t_heating_min", NAN);
+          const double rho = number_at(p, "/measured_relative_density", NAN);
+          const double mod = number_at(p, "/model_relative_density", NAN);
           if (!std::isfinite(t) || !std::isfinite(rho))
             continue;
           // run time of the instant [min]: heating start + t_heating

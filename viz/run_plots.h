@@ -3,7 +3,7 @@
 //
 // write_run_plots(DIR) reads DIR/history.csv (gnuplot reads the columns by
 // name; only the header is read here, to choose the curves) and, for the
-// measured points, DIR/summary.json (read with viz/json_reader.h: scalars
+// measured points, DIR/summary.json (read with common/json.h: scalars
 // results.heating_start_s and model_vs_measurement.points[].t_heating_min,
 // measured_relative_density, model_relative_density, passed to gnuplot as an
 // inline data block). For each plot it writes DIR/plots/NAME.gp (relative
