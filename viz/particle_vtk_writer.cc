@@ -4,6 +4,8 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationStringKey.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -20,13 +22,21 @@ namespace hotpress::viz
 {
   namespace
   {
+    /// The unit of an array as VTK metadata (vtkDataArray::UNITS_LABEL, an
+    /// InformationKey element in the XML file; "1": dimensionless).
+    void set_unit(vtkDataArray *a, const char *unit)
+    {
+      a->GetInformation()->Set(vtkDataArray::UNITS_LABEL(), unit);
+    }
+
     vtkSmartPointer<vtkDoubleArray> double_array(const char *name, const int components,
-                                                 const vtkIdType tuples)
+                                                 const vtkIdType tuples, const char *unit)
     {
       auto a = vtkSmartPointer<vtkDoubleArray>::New();
       a->SetName(name);
       a->SetNumberOfComponents(components);
       a->SetNumberOfTuples(tuples);
+      set_unit(a, unit);
       return a;
     }
 
@@ -35,6 +45,7 @@ namespace hotpress::viz
       auto a = vtkSmartPointer<vtkIntArray>::New();
       a->SetName(name);
       a->SetNumberOfTuples(tuples);
+      set_unit(a, "1");
       return a;
     }
 
@@ -48,8 +59,8 @@ namespace hotpress::viz
       vtkNew<vtkTypeUInt32Array> id;
       id->SetName("id");
       id->SetNumberOfTuples(n);
-      auto radius  = double_array("radius", 1, n);
-      auto display = double_array("display_radius", 1, n);
+      auto radius  = double_array("radius", 1, n, "m");
+      auto display = double_array("display_radius", 1, n, "m");
       for (vtkIdType p = 0; p < n; ++p)
         {
           const Vector3 X = frame.point(P.x[p], P.y[p], P.z[p]);
@@ -66,9 +77,9 @@ namespace hotpress::viz
 
     void set_field_data(vtkPolyData *poly, const DisplayFrame &frame, const double time_s)
     {
-      auto t = double_array("TimeValue", 1, 1);
+      auto t = double_array("TimeValue", 1, 1, "s");
       t->SetValue(0, time_s);
-      auto s = double_array("display_scale", 1, 1);
+      auto s = double_array("display_scale", 1, 1, "1");
       s->SetValue(0, frame.scale);
       poly->GetFieldData()->AddArray(t);
       poly->GetFieldData()->AddArray(s);
@@ -107,6 +118,13 @@ namespace hotpress::viz
                                   std::to_string(P.size()));
     vtkNew<vtkPolyData> poly;
     set_centres(poly, P, frame);
+    // the diameter in the file's frame: ParaView's Glyph filter (Sphere, of
+    // radius 0.5) with Scale Array display_diameter and Scale Factor 1 draws
+    // every particle as a sphere of its true (displayed) size
+    auto diameter = double_array("display_diameter", 1, n, "m");
+    for (vtkIdType p = 0; p < n; ++p)
+      diameter->SetValue(p, 2.0 * (frame.scale * P.r[p]));
+    poly->GetPointData()->AddArray(diameter);
     vtkNew<vtkCellArray> verts;
     verts->AllocateExact(n, n);
     for (vtkIdType p = 0; p < n; ++p)
@@ -116,7 +134,7 @@ namespace hotpress::viz
     vtkPointData *pd = poly->GetPointData();
     if (output.velocity)
       {
-        auto velocity = double_array("velocity", 3, n);
+        auto velocity = double_array("velocity", 3, n, "m/s");
         for (vtkIdType p = 0; p < n; ++p)
           velocity->SetTuple(p, frame.rotate(P.vx[p], P.vy[p], P.vz[p]).data());
         pd->AddArray(velocity);
@@ -124,7 +142,7 @@ namespace hotpress::viz
       }
     if (output.force)
       {
-        auto force = double_array("force", 3, n);
+        auto force = double_array("force", 3, n, "N");
         for (vtkIdType p = 0; p < n; ++p)
           force->SetTuple(p, frame.rotate(P.fx[p], P.fy[p], P.fz[p]).data());
         pd->AddArray(force);
@@ -133,11 +151,11 @@ namespace hotpress::viz
       {
         if (fields.stress.size() != P.size())
           throw std::invalid_argument("viz::write_particles_vtp: stress asked for but not computed");
-        auto        stress        = double_array("stress", 6, n);
+        auto        stress        = double_array("stress", 6, n, "Pa");
         const char *components[6] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"}; // ParaView's order
         for (int c = 0; c < 6; ++c)
           stress->SetComponentName(c, components[c]);
-        auto mean_stress = double_array("mean_stress", 1, n);
+        auto mean_stress = double_array("mean_stress", 1, n, "Pa");
         for (vtkIdType p = 0; p < n; ++p)
           {
             const SymmetricTensor s = frame.rotate(fields.stress[p]);
@@ -164,7 +182,7 @@ namespace hotpress::viz
       }
     if (output.neck_ratio)
       {
-        auto neck_ratio = double_array("neck_ratio", 1, n);
+        auto neck_ratio = double_array("neck_ratio", 1, n, "1");
         for (vtkIdType p = 0; p < n; ++p)
           neck_ratio->SetValue(p, fields.neck_ratio[p]);
         pd->AddArray(neck_ratio);
@@ -183,9 +201,9 @@ namespace hotpress::viz
     set_centres(poly, system.particles(), frame);
     vtkNew<vtkCellArray> lines;
     lines->AllocateExact(m, 2 * m);
-    auto force      = double_array("normal_force", 1, m);
-    auto neck       = double_array("neck_radius", 1, m);
-    auto neck_ratio = double_array("neck_ratio", 1, m);
+    auto force      = double_array("normal_force", 1, m, "N");
+    auto neck       = double_array("neck_radius", 1, m, "m");
+    auto neck_ratio = double_array("neck_ratio", 1, m, "1");
     auto bonded     = int_array("bonded", m);
     auto broken     = int_array("broken", m);
     for (vtkIdType c = 0; c < m; ++c)

@@ -5,7 +5,9 @@
 // particles: one point and one VTK_VERTEX cell per particle, point data
 //   id                 index in the specimen file
 //   radius       [m]   current radius r = r0 (1 + alpha (T - T0))
-//   display_radius [m] S r: the sphere radius in the file's frame (glyph scale)
+//   display_radius [m] S r: the sphere radius in the file's frame
+//   display_diameter [m] 2 S r: the Glyph filter's scale (its sphere has radius
+//                      0.5: Scale Array display_diameter, Scale Factor 1)
 //   velocity   [m/s]   3 components (rotated into the frame)
 //   force        [N]   3 components, last total force (rotated)
 //   stress      [Pa]   6 components xx yy zz xy yz xz, Love-Weber average,
@@ -20,7 +22,8 @@
 //   normal_force [N] (compressive +), neck_radius [m] (0 unless bonded),
 //   neck_ratio (a/rbar), bonded (0/1), broken (0/1).
 // Both carry field data TimeValue [s] (read by ParaView as the time) and
-// display_scale (S).
+// display_scale (S). Every array carries its unit as VTK metadata
+// (vtkDataArray::UNITS_LABEL: m, m/s, N, Pa, s; "1" for counts and ratios).
 
 #include "dem/engine/dem_system.h"
 #include "viz/display_frame.h"

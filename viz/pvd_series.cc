@@ -1,6 +1,7 @@
 #include "viz/pvd_series.h"
 
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
@@ -95,5 +96,30 @@ namespace hotpress::viz
         throw std::runtime_error("viz: writing the ParaView series '" + file_ + "' failed");
     }
     fs::rename(aside, file_); // atomic replacement of the previous index
+  }
+
+  std::vector<PvdSeries::Step> PvdSeries::read(const std::string &pvd_file)
+  {
+    vtkSmartPointer<vtkXMLDataElement> root;
+    root.TakeReference(vtkXMLUtilities::ReadElementFromFile(pvd_file.c_str()));
+    vtkXMLDataElement *collection = root ? root->FindNestedElementWithName("Collection") : nullptr;
+    if (!collection || !root->GetAttribute("type") || std::string(root->GetAttribute("type")) != "Collection")
+      throw std::runtime_error("viz: '" + pvd_file + "' is not a readable ParaView series (.pvd)");
+    const fs::path    dir = fs::path(pvd_file).parent_path();
+    std::vector<Step> steps;
+    for (int k = 0; k < collection->GetNumberOfNestedElements(); ++k)
+      {
+        vtkXMLDataElement *ds = collection->GetNestedElement(k);
+        const char        *file = ds->GetAttribute("file");
+        if (std::string(ds->GetName()) != "DataSet" || !file)
+          continue;
+        double t = 0.0;
+        ds->GetScalarAttribute("timestep", t);
+        const char *name = ds->GetAttribute("name");
+        if (steps.empty() || steps.back().time_s != t)
+          steps.push_back({t, {}});
+        steps.back().parts.push_back({name ? name : "", (dir / file).lexically_normal().string()});
+      }
+    return steps;
   }
 } // namespace hotpress::viz

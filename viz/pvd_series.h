@@ -44,6 +44,12 @@ namespace hotpress::viz
     /// Writes the index (throws std::runtime_error if it cannot).
     void write() const;
 
+    /// The steps listed in the index @p pvd_file (any .pvd: one DataSet per
+    /// block and time, grouped by time in file order), the files as paths
+    /// joined to the index's directory. Throws std::runtime_error if the file
+    /// cannot be read or is not a VTK collection.
+    static std::vector<Step> read(const std::string &pvd_file);
+
     const std::string       &file() const { return file_; }
     const std::vector<Step> &steps() const { return steps_; }
     /// The part index of a block name (stable: order of first appearance).

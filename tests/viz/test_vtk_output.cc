@@ -12,6 +12,8 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationStringKey.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -29,6 +31,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 using namespace hotpress;
 namespace fs = std::filesystem;
@@ -61,31 +65,7 @@ namespace
     return r;
   }
 
-  /// A stand-in for the deal.II tooling output: one quad in (r, z), a hoop_stress point field.
-  std::string write_tooling_vtu(const std::string &base, const double time)
-  {
-    vtkNew<vtkPoints> pts;
-    pts->InsertNextPoint(10e-3, 0.0, 0.0);
-    pts->InsertNextPoint(25e-3, 0.0, 0.0);
-    pts->InsertNextPoint(25e-3, 40e-3, 0.0);
-    pts->InsertNextPoint(10e-3, 40e-3, 0.0);
-    vtkNew<vtkUnstructuredGrid> g;
-    g->SetPoints(pts);
-    vtkIdType ids[4] = {0, 1, 2, 3};
-    g->InsertNextCell(VTK_QUAD, 4, ids);
-    vtkNew<vtkDoubleArray> hoop;
-    hoop->SetName("hoop_stress");
-    hoop->SetNumberOfTuples(4);
-    for (vtkIdType k = 0; k < 4; ++k)
-      hoop->SetValue(k, 1e6 * time);
-    g->GetPointData()->AddArray(hoop);
-    vtkNew<vtkXMLUnstructuredGridWriter> w;
-    const std::string file = base + ".vtu";
-    w->SetFileName(file.c_str());
-    w->SetInputData(g);
-    EXPECT_EQ(w->Write(), 1);
-    return file;
-  }
+  using viz::testing::write_tooling_vtu;
 
   struct PvdEntry
   {
@@ -147,7 +127,21 @@ TEST(VtkOutput, ParticlesReadBackWithTheirFields)
   expect_array(pd, "wall_contacts", 1, n);
   expect_array(pd, "bonded_contacts", 1, n);
   expect_array(pd, "neck_ratio", 1, n);
+  expect_array(pd, "display_diameter", 1, n);
   EXPECT_STREQ(pd->GetArray("stress")->GetComponentName(3), "XY");
+  // every field carries its unit as VTK metadata (what ParaView and VTK readers see)
+  for (const auto &[name, unit] : std::vector<std::pair<const char *, const char *>>{
+         {"radius", "m"}, {"display_radius", "m"}, {"display_diameter", "m"}, {"velocity", "m/s"},
+         {"force", "N"}, {"stress", "Pa"}, {"mean_stress", "Pa"}, {"coordination", "1"},
+         {"neck_ratio", "1"}})
+    {
+      vtkInformation *info = pd->GetArray(name)->GetInformation();
+      ASSERT_TRUE(info->Has(vtkDataArray::UNITS_LABEL())) << name;
+      EXPECT_STREQ(info->Get(vtkDataArray::UNITS_LABEL()), unit) << name;
+    }
+  // the Glyph filter's scale: the diameter (its sphere has radius 0.5)
+  for (vtkIdType p = 0; p < n; p += 97)
+    EXPECT_EQ(pd->GetArray("display_diameter")->GetTuple1(p), 2.0 * pd->GetArray("display_radius")->GetTuple1(p));
 
   EXPECT_GT(range(pd, "radius")[0], 0.0);
   EXPECT_LT(range(pd, "radius")[1], 20e-6);
@@ -275,6 +269,17 @@ TEST(VtkOutput, RunVisualizationSeriesValidAfterEverySnapshot)
     }
   EXPECT_EQ(e[4].file, "particles_die_0001.vtp");
   EXPECT_EQ(e[3].file, "tooling_0001.vtu");
+  // PvdSeries::read gives the same steps back, the files joined to the index's directory
+  const auto steps = viz::PvdSeries::read(run + "/vtk/run.pvd");
+  ASSERT_EQ(steps.size(), times.size());
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    {
+      EXPECT_EQ(steps[k].time_s, times[k]);
+      ASSERT_EQ(steps[k].parts.size(), 3u);
+      EXPECT_EQ(steps[k].parts[1].name, "particles");
+      EXPECT_EQ(steps[k].parts[1].file, (fs::path(run) / "vtk" / e[3 * k + 1].file).lexically_normal().string());
+    }
+  EXPECT_THROW(viz::PvdSeries::read(run + "/vtk/none.pvd"), std::runtime_error);
 
   // the tooling block reads back through VTK
   vtkNew<vtkXMLUnstructuredGridReader> ug;

@@ -4,10 +4,18 @@
 #include "dem/engine/dem_system.h"
 #include "dem/specimen/specimen.h"
 
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace hotpress::viz::testing
@@ -45,6 +53,39 @@ namespace hotpress::viz::testing
         sys->walls().z_top += sys->walls().v_top * dt;
       }
     return sys;
+  }
+
+  /// A stand-in for the deal.II tooling output BASE.vtu: one quad in (r, z)
+  /// (r 10..25 mm, z 0..40 mm), the point fields hoop_stress = 1e6 time [Pa],
+  /// von_mises_stress [Pa] and temperature [K].
+  inline std::string write_tooling_vtu(const std::string &base, const double time)
+  {
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(10e-3, 0.0, 0.0);
+    pts->InsertNextPoint(25e-3, 0.0, 0.0);
+    pts->InsertNextPoint(25e-3, 40e-3, 0.0);
+    pts->InsertNextPoint(10e-3, 40e-3, 0.0);
+    vtkNew<vtkUnstructuredGrid> g;
+    g->SetPoints(pts);
+    vtkIdType ids[4] = {0, 1, 2, 3};
+    g->InsertNextCell(VTK_QUAD, 4, ids);
+    const char *names[3] = {"hoop_stress", "von_mises_stress", "temperature"};
+    for (int a = 0; a < 3; ++a)
+      {
+        vtkNew<vtkDoubleArray> f;
+        f->SetName(names[a]);
+        f->SetNumberOfTuples(4);
+        for (vtkIdType k = 0; k < 4; ++k)
+          f->SetValue(k, a == 0 ? 1e6 * time : a == 1 ? 1e6 * (k + 1) : 293.15 + 0.5 * time);
+        g->GetPointData()->AddArray(f);
+      }
+    vtkNew<vtkXMLUnstructuredGridWriter> w;
+    const std::string file = base + ".vtu";
+    w->SetFileName(file.c_str());
+    w->SetInputData(g);
+    if (w->Write() != 1)
+      throw std::runtime_error("cannot write " + file);
+    return file;
   }
 
   /// The first eight bytes of every PNG file.
