@@ -40,7 +40,9 @@ message(STATUS "hotpress: deal.II ${DEAL_II_VERSION} at ${DEAL_II_PATH} (Trilino
 
 # --- the other dependencies, all Debian packages ------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(VTK 9 REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(VTK 9 REQUIRED COMPONENTS IOXML CommonCore CommonDataModel
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage
+  FiltersSources FiltersGeneral FiltersGeometry FiltersCore) # the rendering ones: viz/snapshot_render.cc only
 find_package(nlohmann_json 3.2 REQUIRED) # Debian: nlohmann-json3-dev
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)

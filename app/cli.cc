@@ -28,7 +28,8 @@ namespace hotpress::app
       return opt == "--set" || opt == "--output" || opt == "-o" || opt == "--vary" ||
              opt == "--resume" || opt == "--particles" || opt == "--threads" || opt == "--steps" ||
              opt == "--range" || opt == "--repeats" || opt == "--reference" || opt == "--specimens" ||
-             opt == "--format" || opt == "--tolerance";
+             opt == "--format" || opt == "--tolerance" ||
+             opt == "--time" || opt == "--field" || opt == "--tooling-field" || opt == "--size";
     }
 
     CliOptions parse_options(const std::vector<std::string> &args, std::size_t first)
@@ -253,6 +254,8 @@ namespace hotpress::app
   }
 
 
+  int command_snapshot(const CliOptions &o); // app/cli_snapshot.cc
+
   const std::vector<Command> &commands()
   {
     static const std::vector<Command> table{
@@ -304,6 +307,22 @@ namespace hotpress::app
        "strain and tooling stresses. A DIR/study.csv gives DIR/plots/error_vs_wall_time.png.\n"
        "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox); says so if it is absent.",
        command_plot},
+      {"snapshot", "render the standard picture of a run (die, punches, particles) to PNG",
+       "hotpress snapshot DIR [--time MIN] [--output FILE.png] [--field NAME] [--tooling-field NAME] "
+       "[--size WxH] [--quiet]",
+       "Renders the run in DIR (made with Output/vtk = true) at one instant of DIR/vtk/run.pvd:\n"
+       "left, the die and punches in axial section coloured by a tooling stress, with the\n"
+       "particles in the bore; right, the particles close up, spheres of their radii coloured\n"
+       "by a particle field; each with its colour bar and unit; the time, stage, temperature,\n"
+       "punch stress and relative density (from DIR/history.csv) in the caption.\n"
+       "--time MIN: the snapshot nearest to MIN minutes (default: the last one).\n"
+       "--output: default DIR/snapshot.png (DIR/snapshot_tMINmin.png with --time).\n"
+       "--field: neck_ratio (default), coordination, bonded_contacts, mean_stress, speed,\n"
+       "force, radius. --tooling-field: hoop_stress (default), von_mises_stress,\n"
+       "radial_stress, axial_stress, shear_stress, temperature. --size: default 1600x900.\n"
+       "Rendered offscreen by VTK; without an X display (DISPLAY unset) under a virtual one\n"
+       "started with xvfb-run (Debian packages xvfb, xauth).",
+       command_snapshot},
       {"bench", "time the DEM loop on packed specimens (ns per particle-step)",
        "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] [--set ...]",
        "Loads each specimen (default: the scene's, then inputs/specimens/large.csv if present)\n"
