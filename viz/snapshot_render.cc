@@ -277,9 +277,10 @@ namespace hotpress::viz
     {
       vtkNew<vtkSphereSource> sphere;
       sphere->SetRadius(1.0);
-      const bool many = p->GetNumberOfPoints() > 5000;
-      sphere->SetThetaResolution(many ? 12 : 20);
-      sphere->SetPhiResolution(many ? 8 : 14);
+      // smooth when a few fill the view, light when thousands do
+      const vtkIdType n = p->GetNumberOfPoints();
+      sphere->SetThetaResolution(n > 5000 ? 12 : n > 100 ? 20 : 48);
+      sphere->SetPhiResolution(n > 5000 ? 8 : n > 100 ? 14 : 32);
       vtkNew<vtkGlyph3DMapper> m;
       m->SetInputData(p);
       m->SetSourceConnection(sphere->GetOutputPort());
