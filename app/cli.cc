@@ -8,8 +8,7 @@
 #include "scene/specimen_source.h"
 #include "material/niai_material.h"
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include "common/json.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -30,7 +29,8 @@ namespace hotpress::app
       return opt == "--set" || opt == "--output" || opt == "-o" || opt == "--vary" ||
              opt == "--resume" || opt == "--particles" || opt == "--threads" || opt == "--steps" ||
              opt == "--range" || opt == "--repeats" || opt == "--reference" || opt == "--specimens" ||
-             opt == "--format" || opt == "--tolerance";
+             opt == "--format" || opt == "--tolerance" ||
+             opt == "--time" || opt == "--field" || opt == "--tooling-field" || opt == "--size";
     }
 
     CliOptions parse_options(const std::vector<std::string> &args, std::size_t first)
@@ -88,26 +88,25 @@ namespace hotpress::app
 
     /// The reference listing: each subsection, and each entry with its
     /// default, what is allowed and its documentation, walked from
-    /// ParameterHandler's own JSON listing of the declarations.
-    void print_reference(const boost::property_tree::ptree &node, const std::string &indent)
+    /// ParameterHandler's own JSON listing of the declarations (in its order).
+    void print_reference(const Json::Tree &node, const std::string &indent)
     {
-      for (const auto &[name, child] : node)
-        {
-          if (child.count("default_value"))
-            {
-              std::printf("%sset %s = %s\n", indent.c_str(), name.c_str(),
-                          child.get<std::string>("default_value").c_str());
-              std::string doc = child.get<std::string>("documentation", "");
-              std::string line;
-              std::istringstream in(doc);
-              while (std::getline(in, line))
-                std::printf("%s    %s\n", indent.c_str(), line.c_str());
-              std::printf("%s    allowed: %s\n", indent.c_str(),
-                          child.get<std::string>("pattern_description", "").c_str());
-            }
-        }
-      for (const auto &[name, child] : node)
-        if (!child.count("default_value"))
+      auto text = [](const Json::Tree &entry, const char *key) {
+        const auto it = entry.find(key);
+        return it != entry.end() && it->is_string() ? it->get<std::string>() : std::string();
+      };
+      for (const auto &[name, child] : node.items())
+        if (child.is_object() && child.contains("default_value"))
+          {
+            std::printf("%sset %s = %s\n", indent.c_str(), name.c_str(), text(child, "default_value").c_str());
+            std::string        line;
+            std::istringstream in(text(child, "documentation"));
+            while (std::getline(in, line))
+              std::printf("%s    %s\n", indent.c_str(), line.c_str());
+            std::printf("%s    allowed: %s\n", indent.c_str(), text(child, "pattern_description").c_str());
+          }
+      for (const auto &[name, child] : node.items())
+        if (child.is_object() && !child.contains("default_value"))
           {
             std::printf("%ssubsection %s\n", indent.c_str(), name.c_str());
             print_reference(child, indent + "  ");
@@ -209,12 +208,10 @@ namespace hotpress::app
       {
         std::stringstream js;
         prm.print_parameters(js, dealii::ParameterHandler::JSON);
-        boost::property_tree::ptree tree;
-        boost::property_tree::read_json(js, tree);
-        print_reference(tree, "");
+        print_reference(Json::raw(js.str()), "");
       }
     else
-      throw std::invalid_argument("--format must be reference, prm or short");
+      throw std::invalid_argument("--format must be reference, prm, short or json");
     return 0;
   }
 
@@ -274,6 +271,8 @@ namespace hotpress::app
   }
 
 
+  int command_snapshot(const CliOptions &o); // app/cli_snapshot.cc
+
   const std::vector<Command> &commands()
   {
     static const std::vector<Command> table{
@@ -296,7 +295,7 @@ namespace hotpress::app
        "Exit code 0 and one line if it is valid; otherwise one message naming the file,\n"
        "the entry, the value and what is allowed, and exit code 1.",
        command_check},
-      {"params", "print the documented parameter reference", "hotpress params [--format reference|prm|short]",
+      {"params", "print the documented parameter reference", "hotpress params [--format reference|prm|short|json]",
        "Prints every subsection and entry with its default, documentation and allowed values,\n"
        "generated from the declarations in the code. --format prm prints a complete scene file\n"
        "with the documentation as comments; --format short the entries and defaults only.",
@@ -329,6 +328,22 @@ namespace hotpress::app
        "strain and tooling stresses. A DIR/study.csv gives DIR/plots/error_vs_wall_time.png.\n"
        "Needs gnuplot with the pngcairo terminal (Debian: gnuplot-nox); says so if it is absent.",
        command_plot},
+      {"snapshot", "render the standard picture of a run (die, punches, particles) to PNG",
+       "hotpress snapshot DIR [--time MIN] [--output FILE.png] [--field NAME] [--tooling-field NAME] "
+       "[--size WxH] [--quiet]",
+       "Renders the run in DIR (made with Output/vtk = true) at one instant of DIR/vtk/run.pvd:\n"
+       "left, the die and punches in axial section coloured by a tooling stress, with the\n"
+       "particles in the bore; right, the particles close up, spheres of their radii coloured\n"
+       "by a particle field; each with its colour bar and unit; the time, stage, temperature,\n"
+       "punch stress and relative density (from DIR/history.csv) in the caption.\n"
+       "--time MIN: the snapshot nearest to MIN minutes (default: the last one).\n"
+       "--output: default DIR/snapshot.png (DIR/snapshot_tMINmin.png with --time).\n"
+       "--field: neck_ratio (default), coordination, bonded_contacts, mean_stress, speed,\n"
+       "force, radius. --tooling-field: hoop_stress (default), von_mises_stress,\n"
+       "radial_stress, axial_stress, shear_stress, temperature. --size: default 1600x900.\n"
+       "Rendered offscreen by VTK; without an X display (DISPLAY unset) under a virtual one\n"
+       "started with xvfb-run (Debian packages xvfb, xauth).",
+       command_snapshot},
       {"bench", "time the DEM loop on packed specimens (ns per particle-step)",
        "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] [--set ...]",
        "Loads each specimen (default: the scene's, then inputs/specimens/large.csv if present)\n"
