@@ -14,6 +14,6 @@ add_library(hotpress_run
   checkpoint.cc
 )
 target_include_directories(hotpress_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hotpress_run PUBLIC hotpress_scene hotpress_coupling hotpress_dem hotpress_viz VTK::CommonCore)
+target_link_libraries(hotpress_run PUBLIC hotpress_scene hotpress_coupling hotpress_dem hotpress_viz hotpress_viz_render VTK::CommonCore)
 target_compile_definitions(hotpress_run PRIVATE HOTPRESS_VERSION="${PROJECT_VERSION}")
 hotpress_use_deal_ii(hotpress_run)

@@ -7,6 +7,7 @@
 #include "run/run_summary.h"
 #include "scene/specimen_source.h"
 #include "viz/run_plots.h"
+#include "viz/snapshot.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +77,15 @@ namespace hotpress::run
         if (!options_.quiet)
           for (const auto &x : p.skipped)
             std::printf("plots: skipped %s\n", x.c_str());
+      }
+    // the standard picture of the run's last instant (DIR/snapshot.png)
+    if (scene_.output.vtk && !s_.loop.interrupted)
+      {
+        auto t = timer_.scope("snapshot");
+        if (const std::string why = viz::snapshot_at_run_end(options_.output_dir); !why.empty())
+          std::fprintf(stderr, "hotpress run: warning: %s\n", why.c_str());
+        else if (!options_.quiet)
+          std::printf("snapshot: %s/snapshot.png\n", options_.output_dir.c_str());
       }
     RunResult r;
     r.summary = summary_;
