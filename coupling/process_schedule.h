@@ -45,6 +45,10 @@ namespace hotpress::coupling
     double load_hold_time             = 60.0;    ///< minimum hold after the ramp [s]
     double max_load_hold_time         = 600.0;   ///< heating starts at the latest then [s]
     double rest_energy_ratio          = 1.0e-3;  ///< "at rest": kinetic/elastic below this
+    /// The specimen's settling body force (the generator's) is kept at t = 0
+    /// and faded out linearly over the loading ramp, so the punch takes the
+    /// load over instead of the packing springing back (docs/model.md section 7).
+    bool   settling_force_handover    = true;
     double heating_rate               = 0.25;    ///< [K/s] (15 degC/min)
     double sintering_temperature      = 1673.15; ///< Ts [K]
     double holding_time               = 1800.0;  ///< ts [s]

@@ -5,7 +5,7 @@
 //
 // Format (version 3), all integers little-endian as the machine writes them:
 //   "HOTPRESS-CHECKPOINT\n"          20 bytes of magic
-//   uint32  format version           (this code reads exactly 3)
+//   uint32  format version           (this code reads exactly 4)
 //   uint64  payload size [bytes]
 //   uint64  FNV-1a 64 of the payload
 //   payload                          the scene as run (text), then the state
@@ -44,7 +44,7 @@ namespace hotpress::run
   // 2: the redesigned run state; DemSystem::State lost modulus_scale.
   // 3: particle radius growth (mass conservation), MaxwellState::neck_law,
   //    smooth activation and growth in the DEM state.
-  constexpr std::uint32_t checkpoint_format_version = 3;
+  constexpr std::uint32_t checkpoint_format_version = 4;
 
   class CheckpointWriter
   {

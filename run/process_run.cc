@@ -140,6 +140,8 @@ namespace hotpress::run
     // the generated pack settled with gravity; a process run has none
     // (docs/model.md sections 2 (specimen generation) and 6 (gravity))
     dem_->set_gravity(0.0);
+    if (!parsed_ && schedule_.stage() == coupling::Stage::loading)
+      start_loading();
     if (!coupled())
       rigid_bore_.emplace(rigid_bore_expansion(scene_.die.bore_expansion), scene_.tooling.graphite,
                           scene_.die.bore_cte, scene_.process.schedule.room_temperature);
@@ -168,6 +170,25 @@ namespace hotpress::run
       apply_checkpoint();
     else
       history_.open(history_file(options_.output_dir), table_->names());
+  }
+
+  /// The loading stage's mass scaling and the hand-over of the specimen's
+  /// settling force (docs/model.md sections 6 and 7): the generator left the
+  /// packing at rest under a body force; kept, it is the force that holds
+  /// the packing together until the punch takes over.
+  void ProcessRun::start_loading()
+  {
+    dem_->set_mass_scaling(scene_.dem.dem.integration.loading_mass_scaling);
+    if (!scene_.process.schedule.settling_force_handover || !dem_->walls().present[dem::bottom_punch])
+      return;
+    // the body force that balances the walls' reactions at rest: M g = N_bottom + F_friction,die
+    const dem::WallReactions r = dem_->reactions_at_rest();
+    double                   M = 0.0;
+    for (const double im : dem_->particles().inv_mass)
+      M += 1.0 / im;
+    const double g            = (r.normal_force[dem::bottom_punch] + r.die_axial_friction) / M;
+    s_.loop.settling_gravity  = std::isfinite(g) ? std::max(g, 0.0) : 0.0;
+    dem_->set_gravity(s_.loop.settling_gravity);
   }
 
   void ProcessRun::finish_summary()

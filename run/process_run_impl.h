@@ -61,6 +61,7 @@ namespace hotpress::run
     // set-up and summary (process_run.cc)
     void     setup();
     void     setup_particles();
+    void     start_loading();
     void     finish_summary();
     Snapshot snapshot() const;
     void     restore(const Snapshot &sn);

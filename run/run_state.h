@@ -36,10 +36,11 @@ namespace hotpress::run
     bool          interrupted   = false;   ///< stopped by SIGINT/SIGTERM (a checkpoint was written)
     dem::Measurements current;             ///< at the last history row
     double        last_row_time = 0.0, densification_rate = 0.0; ///< [s], [1/s]
+    double        settling_gravity = 0.0; ///< the specimen's body force at t = 0, faded out while loading [m/s^2]
     auto tie()
     {
       return std::tie(t, dt, steps, at_rest, next_history, next_checkpoint, stopped_early, interrupted,
-                      current, last_row_time, densification_rate);
+                      current, last_row_time, densification_rate, settling_gravity);
     }
   };
 

@@ -101,8 +101,12 @@ namespace hotpress::run
           on_stage_change(before);
         if (schedule_.stage() == coupling::Stage::finished)
           return;
-        // 2. temperature T(t)
+        // 2. temperature T(t); while loading, the settling force fades out
         s.set_temperature(schedule_.temperature(L.t));
+        if (L.settling_gravity > 0.0 && schedule_.stage() == coupling::Stage::loading)
+          s.set_gravity(sched.loading_time > 0.0
+                          ? L.settling_gravity * std::max(0.0, 1.0 - (L.t - schedule_.stage_start()) / sched.loading_time)
+                          : 0.0);
         // 3. (exchanges happen at the interval ends, outside this loop)
         // 4. die radius and its rate over the step
         if (has_die_)
@@ -118,7 +122,8 @@ namespace hotpress::run
             const auto  &r  = s.reactions();
             const double A  = s.walls().face_area();
             v_top           = servo_.velocity(schedule_.pressure(L.t), r.normal_force[dem::top_punch] / A,
-                                              r.stiffness[dem::top_punch], A, L.dt);
+                                              r.stiffness[dem::top_punch], A, L.dt,
+                                              schedule_.stage() == coupling::Stage::loading);
             s.walls().v_top = v_top;
           }
         // 6. one DEM step (the engine also moves the punch faces by their velocities)
@@ -163,6 +168,13 @@ namespace hotpress::run
     s_.stats.stages.push_back(stage_end_json(before, s_.loop.t, m, dem_->temperature()));
     if (before == coupling::Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
       s_.stats.warnings.push_back(not_at_rest_warning(m.energy_ratio));
+    if (before == coupling::Stage::loading)
+      {
+        // the run's own mass scaling from here on (docs/model.md section 6)
+        dem_->set_gravity(0.0);
+        dem_->set_mass_scaling(scene_.dem.dem.integration.mass_scaling);
+        s_.loop.dt = dem_->stable_time_step();
+      }
   }
 
   /// Cheap checks every few steps: non-finite state, particles escaping.

@@ -10,6 +10,7 @@
 #include "scene/scene_section.h"
 #include "material/niai_material.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -197,6 +198,10 @@ namespace hotpress::scene
     prm.enter_subsection("Time integration");
     prm.declare_entry("mass scaling", "1e17", P::in_range(1, 1e30, ""),
                       "Factor beta on the particle masses (inertia only; docs/model.md section 6).");
+    prm.declare_entry("loading mass scaling", "1e15", P::in_range(1, 1e30, ""),
+                      "beta while the specimen is loaded (the loading stage of a hot-pressing schedule), at most\n"
+                      "'mass scaling': keeps the loading quasi-static (kinetic/elastic energy below 1e-2);\n"
+                      "the run switches to 'mass scaling' when heating starts, momenta kept (docs/model.md section 6).");
     prm.declare_entry("safety factor", "0.5", P::Number(0, 1, "", P::Number::End::open),
                       "C in dt = C min sqrt(m*/k) over the contacts.");
     prm.declare_entry("maximum time step [s]", "10", P::positive(1e6, "s"), "Upper bound on dt.");
@@ -214,6 +219,9 @@ namespace hotpress::scene
                       "Low-pass filter of the measured punch stress.");
     prm.declare_entry("maximum punch speed [um/min]", "6", P::positive(1e9, "um/min"),
                       "Cap on the punch speed.");
+    prm.declare_entry("maximum loading speed [um/min]", "1.5", P::positive(1e9, "um/min"),
+                      "Cap on the punch speed while the specimen is loaded (at most 'maximum punch speed'):\n"
+                      "the kinetic energy of the rearranging packing grows with the square of the punch speed.");
     prm.declare_entry("approach speed [um/min]", "1.2", P::positive(1e9, "um/min"),
                       "Punch speed while it does not touch the powder.");
     prm.leave_subsection();
@@ -239,6 +247,7 @@ namespace hotpress::scene
     dem.sintering.activation_interval  = ps.number("activation interval [degC]");
     auto &i = dem.integration;
     i.mass_scaling            = pt.number("mass scaling");
+    i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
     i.time_step_interval      = unsigned(pt.integer("time step update interval"));
@@ -248,5 +257,6 @@ namespace hotpress::scene
     servo.filter_time    = pp.number("filter time [s]");
     servo.max_speed      = units::micrometre(pp.number("maximum punch speed [um/min]")) / 60.0;
     servo.approach_speed = units::micrometre(pp.number("approach speed [um/min]")) / 60.0;
+    servo.loading_max_speed = units::micrometre(pp.number("maximum loading speed [um/min]")) / 60.0;
   }
 } // namespace hotpress::scene

@@ -201,6 +201,9 @@ namespace hotpress::scene
                       "Heating starts at the latest after this hold, at rest or not (a warning is printed).");
     prm.declare_entry("rest energy ratio", "1e-3", P::positive(1, ""),
                       "The packing is at rest when kinetic/elastic energy is below this.");
+    prm.declare_entry("settling force handover", "true", Bool(),
+                      "Keep the specimen's settling body force at the start and fade it out over the loading\n"
+                      "time while the punch takes the load (false: dropped at t = 0, the packing springs back).");
     prm.declare_entry("heating rate [degC/min]", "15", P::positive(1e5, "degC/min"), "Heating rate.");
     prm.declare_entry("sintering temperature [degC]", "1400", P::in_range(-50, 3000, "degC"), "Ts.");
     prm.declare_entry("holding time [min]", "30", P::non_negative(1e5, "min"), "ts: hold at Ts.");
@@ -228,6 +231,7 @@ namespace hotpress::scene
     p.load_hold_time         = units::minutes(s.number("load hold time [min]"));
     p.max_load_hold_time     = units::minutes(s.number("max load hold time [min]"));
     p.rest_energy_ratio      = s.number("rest energy ratio");
+    p.settling_force_handover = s.flag("settling force handover");
     p.heating_rate           = units::celsius_per_minute(s.number("heating rate [degC/min]"));
     p.sintering_temperature  = units::celsius_to_kelvin(s.number("sintering temperature [degC]"));
     p.holding_time           = units::minutes(s.number("holding time [min]"));

@@ -52,6 +52,11 @@ namespace hotpress::dem
   struct IntegrationParameters
   {
     double   mass_scaling         = 1.0e17; ///< beta
+    /// beta while a process run loads its specimen (at most mass_scaling):
+    /// loading is a rate-independent rearrangement whose kinetic energy at
+    /// the punch's pace grows with beta; the run switches to mass_scaling
+    /// when heating starts (docs/model.md section 6).
+    double   loading_mass_scaling = 1.0e15;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
     double   max_time_step        = 10.0;   ///< upper bound on dt [s]
     unsigned time_step_interval   = 50;     ///< steps between dt updates

@@ -3,6 +3,7 @@
 
 #include "dem/engine/dem_system.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -15,7 +16,7 @@ namespace hotpress::dem
     return std::tie(particles_, pairs_, wall_, incidence_start_, incidence_, wall_slot_,
                     reactions_, counters_, walls_, walls_ref_, x_ref_, y_ref_, z_ref_, scale_ref_,
                     max_disp2_, growth_dr_, activation_reached_, must_rebuild_, time_, gravity_,
-                    parameters_.integration.background_damping_time, temperature_);
+                    parameters_.integration.background_damping_time, temperature_, mass_scaling_);
   }
 
   DemSystem::State DemSystem::save_state() const
@@ -32,6 +33,7 @@ namespace hotpress::dem
                                   std::to_string(s.particles.size()) + " particles, the system " +
                                   std::to_string(particles_.size()));
     state_members() = const_cast<State &>(s).tie(); // copies only
+    max_inv_mass_   = *std::max_element(particles_.inv_mass.begin(), particles_.inv_mass.end());
     // the temperature-dependent constants follow from the temperature; the
     // radii are recomputed from r0 by the same formula, so they are bitwise
     // those that were saved

@@ -109,6 +109,7 @@ namespace hotpress::dem
     max_r0_ = *std::max_element(particles_.r0.begin(), particles_.r0.end());
     min_r0_ = *std::min_element(particles_.r0.begin(), particles_.r0.end());
     max_inv_mass_ = *std::max_element(particles_.inv_mass.begin(), particles_.inv_mass.end());
+    mass_scaling_ = parameters_.integration.mass_scaling;
 
     if (specimen.die_radius > 0.0)
       {
@@ -240,6 +241,42 @@ namespace hotpress::dem
     walls_.advance(dt); // the punch faces move by their prescribed velocities
     time_ += dt;
     ++counters_.steps;
+  }
+
+  void DemSystem::set_mass_scaling(const double beta)
+  {
+    if (!(beta >= 1.0) || !std::isfinite(beta))
+      throw std::invalid_argument("DemSystem::set_mass_scaling: beta = " + std::to_string(beta) +
+                                  " must be >= 1 and finite");
+    if (beta == mass_scaling_)
+      return;
+    ParticleStore &P = particles_;
+    // heavier: momenta kept (v' = v beta_old / beta); lighter: velocities
+    // kept. Either way the switch never adds kinetic energy.
+    const double   k = std::min(1.0, mass_scaling_ / beta);
+    for (std::size_t p = 0; p < P.size(); ++p)
+      {
+        // the expressions of ParticleStore::add, so a run built at beta has
+        // bitwise the masses of one switched to it
+        const double m = P.mass[p];
+        P.inv_mass[p]    = 1.0 / (beta * m);
+        P.inv_inertia[p] = 1.0 / (beta * 0.4 * m * P.r0[p] * P.r0[p]);
+        P.vx[p] *= k, P.vy[p] *= k, P.vz[p] *= k;
+        P.wx[p] *= k, P.wy[p] *= k, P.wz[p] *= k;
+      }
+    for (std::size_t c = 0; c < pairs_.i.size(); ++c)
+      pairs_.m_star[c] = 1.0 / (P.inv_mass[pairs_.i[c]] + P.inv_mass[pairs_.j[c]]);
+    max_inv_mass_ = *std::max_element(P.inv_mass.begin(), P.inv_mass.end());
+    mass_scaling_ = beta;
+  }
+
+  WallReactions DemSystem::reactions_at_rest()
+  {
+    const State saved = save_state();
+    step(1e-300 * std::max(1.0, time_)); // forces of the state, motion below round-off
+    const WallReactions r = reactions_;
+    restore_state(saved);
+    return r;
   }
 
   double DemSystem::max_speed() const

@@ -134,8 +134,21 @@ namespace hotpress::dem
     double wall_modulus(unsigned w) const { return E_star_w_[w]; }
     double radius_scale() const { return radius_scale_; }
     int    threads() const { return threads_; }
-    /// Turns the body acceleration (generation only) on or off [m/s^2, along -z].
-    void set_gravity(double g) { gravity_ = g; }
+    /// The body acceleration [m/s^2, along -z]: the generator's settling
+    /// force, and in a process run the same force handed over to the punch
+    /// while loading (docs/model.md section 7).
+    void   set_gravity(double g) { gravity_ = g; }
+    double gravity() const { return gravity_; }
+    /// Changes the mass scaling to beta: masses and moments of inertia become
+    /// beta m and beta (2/5) m r0^2 (as built); made heavier, the particles
+    /// keep their momenta, made lighter their velocities, so the switch never
+    /// adds kinetic energy. The stable time step changes with
+    /// sqrt(beta): ask stable_time_step() again (docs/model.md section 6).
+    void   set_mass_scaling(double beta);
+    double mass_scaling() const { return mass_scaling_; }
+    /// The wall reactions of the current state without advancing it (the
+    /// forces of a zero-length step; every state is left as it was).
+    WallReactions reactions_at_rest();
     /// Background damping time tau [s] (0: off).
     void set_background_damping(double tau) { parameters_.integration.background_damping_time = tau; }
     /// Largest particle speed [m/s].
@@ -169,13 +182,14 @@ namespace hotpress::dem
       bool   must_rebuild = true;
       double temperature = 0.0, time = 0.0, gravity = 0.0;
       double background_damping_time = 0.0;
+      double mass_scaling = 1.0;
       /// Every member (save/restore and checkpoints use this one list).
       auto tie()
       {
         return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
                         counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
                         growth_dr, activation_reached, must_rebuild, time, gravity,
-                        background_damping_time, temperature);
+                        background_damping_time, temperature, mass_scaling);
       }
     };
     /// The solid volume of the particles as the mass conservation counts it:
@@ -227,7 +241,8 @@ namespace hotpress::dem
     DieWalls            walls_ref_;
     double              max_r0_     = 0.0;
     double              min_r0_     = 0.0;
-    double              max_inv_mass_ = 0.0;
+    double              max_inv_mass_ = 0.0; ///< follows mass_scaling_
+    double              mass_scaling_ = 1.0;  ///< beta now (state)
     double              max_disp2_  = 0.0; ///< since the last build, from the integrator
     double              growth_dr_  = 0.0; ///< largest radius growth since the last build [m]
     bool                must_rebuild_ = true;

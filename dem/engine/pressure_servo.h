@@ -28,6 +28,7 @@ namespace hotpress::dem
   {
     double gain           = 0.5;     ///< alpha in (0, 1]
     double max_speed      = 1.0e-7;  ///< [m/s] cap on the punch speed
+    double loading_max_speed = 2.5e-8; ///< [m/s] cap while the specimen is loaded (quasi-static loading)
     double approach_speed = 2.0e-8;  ///< [m/s] speed while out of contact
     double filter_time    = 2.0;     ///< tau_f of the stress filter [s]; 0: off
   };
@@ -40,16 +41,18 @@ namespace hotpress::dem
       if (!(p.gain > 0.0 && p.gain <= 1.0))
         throw std::invalid_argument("pressure servo: gain = " + std::to_string(p.gain) +
                                     " must be in (0, 1]");
-      if (!(p.max_speed > 0.0) || !(p.approach_speed > 0.0))
+      if (!(p.max_speed > 0.0) || !(p.approach_speed > 0.0) || !(p.loading_max_speed > 0.0))
         throw std::invalid_argument("pressure servo: speeds must be > 0");
       if (!(p.filter_time >= 0.0))
         throw std::invalid_argument("pressure servo: filter time must be >= 0");
     }
 
     /// Velocity of the upper punch (along +z) for the next step, from the
-    /// stress measured in the last step (updates the filter).
+    /// stress measured in the last step (updates the filter); @p loading
+    /// selects the loading stage's speed cap.
     double velocity(const double target_stress, const double measured_stress,
-                    const double contact_stiffness, const double area, const double dt)
+                    const double contact_stiffness, const double area, const double dt,
+                    const bool loading = false)
     {
       // first-order low-pass filter, exact for a stress constant over the step
       const double w = p_.filter_time > 0.0 ? 1.0 - std::exp(-dt / p_.filter_time) : 1.0;
@@ -59,7 +62,8 @@ namespace hotpress::dem
         v = -p_.gain * (target_stress - filtered_) * area / contact_stiffness / dt;
       else
         v = target_stress > 0.0 ? -p_.approach_speed : 0.0;
-      return std::clamp(v, -p_.max_speed, p_.max_speed);
+      const double cap = loading ? std::min(p_.loading_max_speed, p_.max_speed) : p_.max_speed;
+      return std::clamp(v, -cap, cap);
     }
 
     double filtered_stress() const { return filtered_; }

@@ -59,3 +59,69 @@ TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
   };
   hotpress::testing::expect_same_history(run_once("determinism_a"), run_once("determinism_b"));
 }
+
+// Quasi-static loading (docs/model.md sections 6.6 and 7.4): with the loading
+// mass scaling, the punch-speed cap while loading and the settling force
+// handed over, the kinetic/elastic energy ratio stays below 1e-2 once the
+// punch carries half of the load, at 30 MPa as at 5 MPa, the packing is at
+// rest when heating starts, and the bottom punch carries 35-75 % of the top
+// (the wall-friction loss). The single mass scaling of the reference
+// (loading mass scaling = mass scaling, cap = maximum punch speed) fails
+// the same check: the loading is then dynamic.
+namespace
+{
+  struct LoadingCheck
+  {
+    double max_ratio_loaded = 0.0; ///< over rows with the punch at >= half the target
+    double ratio_at_end     = 0.0; ///< last loading row
+    double top = 0.0, bottom = 0.0;
+    bool   heating_started  = false;
+  };
+
+  LoadingCheck check_loading(const double p, std::vector<std::string> extra, const std::string &name)
+  {
+    std::vector<std::string> set = {"Process/pressure [MPa]=" + std::to_string(p), "Run/stop time [min]=4.6",
+                                    "Process/max load hold time [min]=1.5", "Output/history interval [min]=0.1"};
+    set.insert(set.end(), extra.begin(), extra.end());
+    const CsvTable h     = hotpress::testing::run_input("cold_compaction.prm", set, name).history();
+    const std::size_t stage_col = h.column("stage");
+    const auto     top   = h.numeric_column("punch_stress_MPa");
+    const auto     bot   = h.numeric_column("bottom_punch_stress_MPa");
+    const auto     ratio = h.numeric_column("kinetic_elastic_ratio");
+    LoadingCheck   c;
+    for (std::size_t k = 0; k < h.rows.size(); ++k)
+      {
+        if (h.rows[k][stage_col] != "loading")
+          {
+            c.heating_started = true;
+            break;
+          }
+        if (top[k] >= 0.5 * p)
+          c.max_ratio_loaded = std::max(c.max_ratio_loaded, ratio[k]);
+        c.ratio_at_end = ratio[k], c.top = top[k], c.bottom = bot[k];
+      }
+    std::printf("[loading %.0f MPa%s] kinetic/elastic <= %.3g with the punch at >= half the load, %.3g at the "
+                "end; top %.2f MPa, bottom %.2f MPa (%.2f)\n",
+                p, extra.empty() ? "" : ", single mass scaling", c.max_ratio_loaded, c.ratio_at_end, c.top, c.bottom,
+                c.bottom / c.top);
+    return c;
+  }
+} // namespace
+
+TEST(ColdCompaction, LoadingIsQuasiStaticAt30And5MPa)
+{
+  for (const double p : {30.0, 5.0})
+    {
+      const LoadingCheck c = check_loading(p, {}, "quasi_static_" + std::to_string(int(p)));
+      EXPECT_LT(c.max_ratio_loaded, 1e-2) << p << " MPa";
+      EXPECT_TRUE(c.heating_started) << p << " MPa: the loading hold ends at rest";
+      EXPECT_LT(c.ratio_at_end, 1e-3) << p << " MPa";
+      EXPECT_NEAR(c.top, p, 0.02 * p);
+      EXPECT_GT(c.bottom, 0.35 * c.top);
+      EXPECT_LT(c.bottom, 0.75 * c.top);
+    }
+  const LoadingCheck single =
+    check_loading(30.0, {"Time integration/loading mass scaling=1e17", "Pressure control/maximum loading speed [um/min]=6"},
+                  "quasi_static_single_beta");
+  EXPECT_GT(single.max_ratio_loaded, 1e-2) << "the check sees a dynamic loading";
+}

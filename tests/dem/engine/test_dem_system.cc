@@ -346,3 +346,53 @@ TEST(DemSystem, RestoredStateContinuesBitwiseLikeTheOriginal)
       ASSERT_EQ(s.particles().x[k], x1[k]) << "particle " << k;
     }
 }
+
+// set_mass_scaling (docs/model.md section 6.6): the masses, inertias and pair
+// effective masses are bitwise those of a system built at the new beta; made
+// heavier the particles keep their momenta, made lighter their velocities (the
+// kinetic energy never rises); the stable step scales with sqrt(beta); beta is
+// part of the saved state.
+TEST(DemSystem, MassScalingSwitchKeepsMomentaAndMatchesASystemBuiltAtIt)
+{
+  Random                  rng(5);
+  const std::vector<Ball> balls = compressed_cluster(3, 5);
+  DemParameters           p;
+  p.sintering.enabled = false;
+  DemParameters p15 = p;
+  p15.integration.mass_scaling = 1e15;
+  DemSystem s(make_specimen(balls), material::PowderMaterial{}, p);
+  DemSystem built(make_specimen(balls), material::PowderMaterial{}, p15);
+  s.step(1e-6), built.step(1e-6); // contact lists built
+  auto &P = s.particles_mutable();
+  for (std::size_t k = 0; k < P.size(); ++k)
+    P.vx[k] = 1e-8 * (rng.uniform() - 0.5), P.wy[k] = 1e-3 * (rng.uniform() - 0.5);
+  const double dt17 = s.stable_time_step();
+  const auto   v0 = P.vx, w0 = P.wy;
+  const double ke17 = measure(s).kinetic_energy;
+
+  s.set_mass_scaling(1e15); // lighter: velocities kept
+  EXPECT_EQ(s.mass_scaling(), 1e15);
+  for (std::size_t k = 0; k < P.size(); ++k)
+    {
+      ASSERT_EQ(P.inv_mass[k], built.particles().inv_mass[k]);
+      ASSERT_EQ(P.inv_inertia[k], built.particles().inv_inertia[k]);
+      ASSERT_EQ(P.vx[k], v0[k]);
+    }
+  for (std::size_t c = 0; c < s.pairs().m_star.size(); ++c)
+    ASSERT_EQ(s.pairs().m_star[c], built.pairs().m_star[c]);
+  EXPECT_NEAR(s.stable_time_step() / dt17, 0.1, 1e-9);
+  EXPECT_NEAR(measure(s).kinetic_energy / ke17, 0.01, 1e-9);
+
+  const DemSystem::State saved = s.save_state();
+  s.set_mass_scaling(1e17); // heavier: momenta kept
+  for (std::size_t k = 0; k < P.size(); ++k)
+    {
+      EXPECT_NEAR(P.vx[k], 0.01 * v0[k], 1e-12 * std::fabs(v0[k]));
+      EXPECT_NEAR(P.wy[k], 0.01 * w0[k], 1e-12 * std::fabs(w0[k]));
+    }
+  EXPECT_NEAR(measure(s).kinetic_energy / ke17, 1e-4, 1e-12);
+  EXPECT_NEAR(s.stable_time_step(), dt17, 1e-9 * dt17);
+  s.restore_state(saved);
+  EXPECT_EQ(s.mass_scaling(), 1e15);
+  EXPECT_NEAR(s.stable_time_step() / dt17, 0.1, 1e-9);
+}
