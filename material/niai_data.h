@@ -71,8 +71,8 @@ namespace hotpress::material
       HOTPRESS_DATUM("Delta S/R", 3.5, "-", "docs/model.md section 5 (Delta S = 3.5 R)");
     Datum gb_width = HOTPRESS_DATUM("delta_gb", 0.5, "nm", "docs/model.md section 5");
     Datum gb_activation_enthalpy = HOTPRESS_DATUM(
-      "dH_gb", 171.4, "kJ/mol",
-      "fitted on process I with 'hotpress calibrate' (rms 0.031); the reference's fit: 150-250 kJ/mol");
+      "dH_gb", 181.9, "kJ/mol",
+      "fitted on process I with 'hotpress calibrate' (rms 0.014 on the core density); the reference's fit: 150-250 kJ/mol");
 
     // --- surface energy and dihedral angle, at T_hot (docs/model.md section 5)
     Datum shear_modulus_hot   = HOTPRESS_DATUM("G", 52, "GPa", "docs/model.md section 5 (at T_hot)");

@@ -89,6 +89,7 @@ namespace hotpress::run
       c.push_back({"solid_volume_error", [m](const Source &s) { return num(m(s).solid_volume_error); }});
       c.push_back({"kinetic_elastic_ratio", [m](const Source &s) { return num(m(s).energy_ratio); }});
       c.push_back({"time_step_s", [](const Source &s) { return num(s.loop.dt); }});
+      c.push_back({"mass_scaling", [](const Source &s) { return num(s.dem->mass_scaling()); }});
       c.push_back({"steps", [](const Source &s) { return std::to_string(s.loop.steps); }});
       c.push_back({"wall_time_s", [](const Source &s) { return num(s.wall_time); }});
       if (content.two_particles)

@@ -62,6 +62,7 @@ namespace hotpress::run
     void     setup();
     void     setup_particles();
     void     start_loading();
+    void     update_slow_flow_mass_scaling();
     void     finish_summary();
     Snapshot snapshot() const;
     void     restore(const Snapshot &sn);

@@ -37,10 +37,14 @@ namespace hotpress::run
     dem::Measurements current;             ///< at the last history row
     double        last_row_time = 0.0, densification_rate = 0.0; ///< [s], [1/s]
     double        settling_gravity = 0.0; ///< the specimen's body force at t = 0, faded out while loading [m/s^2]
+    double        peak_diffusivity = 0.0; ///< largest D_eff of the run so far (slow-flow mass scaling) [m^3/s]
+    double        slow_flow_limit  = 1.0; ///< the quasi-static guard's bound on beta/beta0 [-]
+    std::uint64_t slow_flow_updates = 0;  ///< updates of the slow-flow mass scaling so far
     auto tie()
     {
       return std::tie(t, dt, steps, at_rest, next_history, next_checkpoint, stopped_early, interrupted,
-                      current, last_row_time, densification_rate, settling_gravity);
+                      current, last_row_time, densification_rate, settling_gravity, peak_diffusivity,
+                      slow_flow_limit, slow_flow_updates);
     }
   };
 

@@ -88,6 +88,7 @@ namespace hotpress::run
     const auto     &sched    = scene_.process.schedule;
     const unsigned  dt_every = scene_.dem.dem.integration.time_step_interval;
     const bool      has_top  = s.walls().present[dem::top_punch] && has_die_;
+    const double    base_beta = scene_.dem.dem.integration.mass_scaling;
     // (t_end may be +infinity: run to the end of the schedule)
     const double t_stop = std::isfinite(t_end) ? t_end - 1e-12 * std::max(1.0, std::fabs(t_end)) : t_end;
     while (L.t < t_stop)
@@ -107,6 +108,7 @@ namespace hotpress::run
           s.set_gravity(sched.loading_time > 0.0
                           ? L.settling_gravity * std::max(0.0, 1.0 - (L.t - schedule_.stage_start()) / sched.loading_time)
                           : 0.0);
+        L.peak_diffusivity = std::max(L.peak_diffusivity, s.effective_diffusivity());
         // 3. (exchanges happen at the interval ends, outside this loop)
         // 4. die radius and its rate over the step
         if (has_die_)
@@ -123,7 +125,8 @@ namespace hotpress::run
             const double A  = s.walls().face_area();
             v_top           = servo_.velocity(schedule_.pressure(L.t), r.normal_force[dem::top_punch] / A,
                                               r.stiffness[dem::top_punch], A, L.dt,
-                                              schedule_.stage() == coupling::Stage::loading);
+                                              schedule_.stage() == coupling::Stage::loading,
+                                              std::sqrt(std::max(1.0, s.mass_scaling() / base_beta)));
             s.walls().v_top = v_top;
           }
         // 6. one DEM step (the engine also moves the punch faces by their velocities)
@@ -134,7 +137,10 @@ namespace hotpress::run
         L.t += L.dt;
         ++L.steps;
         if (L.steps % dt_every == 0)
-          L.dt = s.stable_time_step();
+          {
+            update_slow_flow_mass_scaling();
+            L.dt = s.stable_time_step();
+          }
         // 8. outputs and checks
         if (L.steps % 200 == 0)
           quick_stability_check();
@@ -169,12 +175,45 @@ namespace hotpress::run
     if (before == coupling::Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
       s_.stats.warnings.push_back(not_at_rest_warning(m.energy_ratio));
     if (before == coupling::Stage::loading)
+      dem_->set_gravity(0.0);
+    if (before == coupling::Stage::loading || schedule_.stage() == coupling::Stage::unloading)
       {
-        // the run's own mass scaling from here on (docs/model.md section 6)
-        dem_->set_gravity(0.0);
+        // the run's own mass scaling after loading and for unloading (docs/model.md section 6.6)
         dem_->set_mass_scaling(scene_.dem.dem.integration.mass_scaling);
         s_.loop.dt = dem_->stable_time_step();
       }
+  }
+
+  /// The slow-flow mass scaling (docs/model.md section 6.6): while cooling,
+  /// beta = beta0 min(cap, (D_peak/D_eff)^2), so that a bond's viscous
+  /// relaxation time (~ 1/D_eff) over the inertial time (~ sqrt(beta)) never
+  /// falls below its value at the hottest point of the run, where beta0 is
+  /// validated; frozen (D_eff = 0), the cap; never faster than the guard
+  /// below allows. Updated with the time step.
+  void ProcessRun::update_slow_flow_mass_scaling()
+  {
+    const auto  &in  = scene_.dem.dem.integration;
+    const double cap = in.slow_flow_mass_scaling_cap;
+    if (!(cap > 1.0) || schedule_.stage() != coupling::Stage::cooling || !(s_.loop.peak_diffusivity > 0.0))
+      return;
+    // the guard: beta rises only while the packing is quasi-static, checked
+    // every 10th update (kinetic/elastic below the rest ratio: the limit may
+    // grow 4x; above 1e-2: it falls 4x, down to beta0)
+    LoopState &L = s_.loop;
+    if (++L.slow_flow_updates % 10 == 1)
+      {
+        const double ratio = dem::measure(*dem_, measure_options_).energy_ratio;
+        if (ratio < scene_.process.schedule.rest_energy_ratio)
+          L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
+        else if (ratio > 1e-2)
+          L.slow_flow_limit = std::max(1.0, L.slow_flow_limit / 4.0);
+      }
+    const double D      = dem_->effective_diffusivity();
+    const double factor = std::min(L.slow_flow_limit, D > 0.0 ? std::pow(L.peak_diffusivity / D, 2) : cap);
+    const double beta   = in.mass_scaling * std::max(1.0, factor);
+    // in steps of at least 2 % (each switch keeps the momenta)
+    if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)
+      dem_->set_mass_scaling(beta);
   }
 
   /// Cheap checks every few steps: non-finite state, particles escaping.

@@ -202,6 +202,9 @@ namespace hotpress::scene
                       "beta while the specimen is loaded (the loading stage of a hot-pressing schedule), at most\n"
                       "'mass scaling': keeps the loading quasi-static (kinetic/elastic energy below 1e-2);\n"
                       "the run switches to 'mass scaling' when heating starts, momenta kept (docs/model.md section 6).");
+    prm.declare_entry("slow-flow mass scaling cap", "100", P::in_range(1, 1e6, ""),
+                      "While cooling, beta rises as (D_peak/D_eff)^2 (the bonds' viscous relaxation slows down),\n"
+                      "at most this factor times 'mass scaling'; 1: off (docs/model.md section 6.6).");
     prm.declare_entry("safety factor", "0.5", P::Number(0, 1, "", P::Number::End::open),
                       "C in dt = C min sqrt(m*/k) over the contacts.");
     prm.declare_entry("maximum time step [s]", "10", P::positive(1e6, "s"), "Upper bound on dt.");
@@ -248,6 +251,7 @@ namespace hotpress::scene
     auto &i = dem.integration;
     i.mass_scaling            = pt.number("mass scaling");
     i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);
+    i.slow_flow_mass_scaling_cap = pt.number("slow-flow mass scaling cap");
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
     i.time_step_interval      = unsigned(pt.integer("time step update interval"));

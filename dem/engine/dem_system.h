@@ -133,6 +133,8 @@ namespace hotpress::dem
     double pair_modulus() const { return E_star_pp_; }
     double wall_modulus(unsigned w) const { return E_star_w_[w]; }
     double radius_scale() const { return radius_scale_; }
+    /// D_eff of the sintering law now, activation weight included [m^3/s].
+    double effective_diffusivity() const { return D_eff_; }
     int    threads() const { return threads_; }
     /// The body acceleration [m/s^2, along -z]: the generator's settling
     /// force, and in a process run the same force handed over to the punch

@@ -52,10 +52,13 @@ namespace hotpress::dem
     /// selects the loading stage's speed cap.
     double velocity(const double target_stress, const double measured_stress,
                     const double contact_stiffness, const double area, const double dt,
-                    const bool loading = false)
+                    const bool loading = false, const double filter_scale = 1.0)
     {
-      // first-order low-pass filter, exact for a stress constant over the step
-      const double w = p_.filter_time > 0.0 ? 1.0 - std::exp(-dt / p_.filter_time) : 1.0;
+      // first-order low-pass filter, exact for a stress constant over the
+      // step; its time follows the contact periods (x sqrt(beta/beta0) when
+      // the masses are made heavier, docs/model.md section 6.6)
+      const double tau = p_.filter_time * filter_scale;
+      const double w   = tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
       filtered_ += w * (measured_stress - filtered_);
       double v;
       if (contact_stiffness > 0.0)

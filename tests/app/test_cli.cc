@@ -174,7 +174,7 @@ TEST(Cli, MaterialPrintsTheDerivationAndTheTable)
   const Result r = run_hotpress({"material"});
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char *s : {"(docs/model.md section 5)", "Omega", "D_0gb", "gamma_s", "Psi", "T_act",
-                        "rho_theo = 5910 kg/m^3", "tabulated NiAl data", "11.5e-6 1/K", "171.4 kJ/mol"})
+                        "rho_theo = 5910 kg/m^3", "tabulated NiAl data", "11.5e-6 1/K", "181.9 kJ/mol"})
     EXPECT_TRUE(contains(r.output, s)) << s;
   // with a scene: the scene's Powder entries enter the derivation (Omega follows rho_theo)
   const std::string scene = write_scene("material", base_scene() +

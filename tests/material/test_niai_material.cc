@@ -337,7 +337,7 @@ TEST(PowderMaterial, DefaultsAreTheTableAndTheDerivation)
   EXPECT_EQ(m.thermal_expansion, 11.5e-6);
   EXPECT_EQ(m.reference_temperature, 293.15);
   EXPECT_EQ(m.theoretical_density, 5910.0);
-  EXPECT_EQ(m.gb_activation_enthalpy, 171.4e3);
+  EXPECT_EQ(m.gb_activation_enthalpy, 181.9e3);
   EXPECT_EQ(m.gb_width, 0.5e-9);
   EXPECT_EQ(m.bond_strength, 100e6);
   // derived: no published stand-ins (1.20e-29, 2.55e-5, 1.57, 145 deg) any more
