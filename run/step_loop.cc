@@ -197,15 +197,16 @@ namespace hotpress::run
     if (!(cap > 1.0) || schedule_.stage() != coupling::Stage::cooling || !(s_.loop.peak_diffusivity > 0.0))
       return;
     // the guard: beta rises only while the packing is quasi-static, checked
-    // every 10th update (kinetic/elastic below the rest ratio: the limit may
-    // grow 4x; above 1e-2: it falls 4x, down to beta0)
+    // every 10th update (kinetic/elastic below a third of the quasi-static
+    // bound 1e-2: the limit may grow 4x; above it: it falls 4x, down to beta0)
     LoopState &L = s_.loop;
     if (++L.slow_flow_updates % 10 == 1)
       {
-        const double ratio = dem::measure(*dem_, measure_options_).energy_ratio;
-        if (ratio < scene_.process.schedule.rest_energy_ratio)
+        constexpr double quasi_static = 1e-2;
+        const double     ratio        = dem::measure(*dem_, measure_options_).energy_ratio;
+        if (ratio < quasi_static / 3.0)
           L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
-        else if (ratio > 1e-2)
+        else if (ratio > quasi_static)
           L.slow_flow_limit = std::max(1.0, L.slow_flow_limit / 4.0);
       }
     const double D      = dem_->effective_diffusivity();

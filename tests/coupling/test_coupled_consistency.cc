@@ -52,6 +52,11 @@ namespace
           const double stop_min = 10.0)
   {
     overrides.push_back("Run/stop time [min]=" + std::to_string(stop_min));
+    // these checks compare tooling models and coupling schemes; how
+    // quasi-static the loading is does not enter them (test_cold_compaction
+    // checks it), and one mass scaling keeps them 3x cheaper
+    overrides.push_back("Time integration/loading mass scaling=1e17");
+    overrides.push_back("Pressure control/maximum loading speed [um/min]=6");
     const hotpress::testing::SceneRun sr = hotpress::testing::run_input(scene_file, std::move(overrides), "coupled/" + name);
     RunRecord               r;
     r.summary            = sr.result.summary;
