@@ -179,7 +179,10 @@ namespace hotpress::run
   void ProcessRun::start_loading()
   {
     dem_->set_mass_scaling(scene_.dem.dem.integration.loading_mass_scaling);
-    if (!scene_.process.schedule.settling_force_handover || !dem_->walls().present[dem::bottom_punch])
+    // (with no punch load there is nothing to hand the force over to: it is
+    // dropped at t = 0, as the reference does)
+    if (!scene_.process.schedule.settling_force_handover || !dem_->walls().present[dem::bottom_punch] ||
+        !(scene_.process.schedule.pressure > 0.0))
       return;
     // the body force that balances the walls' reactions at rest: M g = N_bottom + F_friction,die
     const dem::WallReactions r = dem_->reactions_at_rest();
