@@ -214,7 +214,11 @@ TEST(Cli, ShortRunWritesTheOutputContractAndRefusesToOverwrite)
                "  set load hold time [min] = 0.2\n  set max load hold time [min] = 0.3\n"
                "  set sintering temperature [degC] = 20\n  set holding time [min] = 0\n"
                "  set unloading time [min] = 0.2\n  set unloaded rest time [min] = 0.1\nend\n"
-               "subsection Output\n  set history interval [min] = 0.1\n  set plots = false\nend\n");
+               "subsection Output\n  set history interval [min] = 0.1\n  set plots = false\nend\n"
+               // a 0.5 min ramp: the quasi-static loading's punch-speed cap (1.5 um/min)
+               // would not reach 10 MPa in it; this test is about the output contract
+               "subsection Pressure control\n  set maximum loading speed [um/min] = 6\nend\n"
+               "subsection Time integration\n  set loading mass scaling = 1e17\nend\n");
   const std::string out = temp_path("short_out");
   const Result      r   = run_hotpress({"run", scene, "--output", out, "--quiet"});
   ASSERT_EQ(r.code, 0) << r.output;

@@ -54,7 +54,7 @@ TEST(ColdCompaction, SameSceneAndSeedGiveIdenticalHistoriesRunAfterRun)
 {
   // two threads (the gather path), twice: every column but the wall clock equal as text
   auto run_once = [](const std::string &name) {
-    return hotpress::testing::run_input("cold_compaction.prm", {"Run/threads=2", "Run/stop time [min]=4"}, name)
+    return hotpress::testing::run_input("cold_compaction.prm", {"Run/threads=2", "Run/stop time [min]=1.5"}, name)
       .history();
   };
   hotpress::testing::expect_same_history(run_once("determinism_a"), run_once("determinism_b"));

@@ -132,7 +132,11 @@ TEST(Extreme, HoldingNearMeltingStaysBelowFullDensity)
 
 TEST(Extreme, HeatingAt500DegreesPerMinuteSaysThePressureWasNotHeld)
 {
-  const Outcome o = run_case("fast_heating", {"Run/stop time [min]=12"});
+  // with the fitted 181.9 kJ/mol the default cap (6 um/min) keeps the punch at
+  // >= 86 % of its target through the 500 degC/min ramp; half of it makes the
+  // specimen outrun the punch (13 % of the target at 7 min), which the run must say
+  const Outcome o =
+    run_case("fast_heating", {"Run/stop time [min]=12", "Pressure control/maximum punch speed [um/min]=3"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
   EXPECT_TRUE(has_warning(o, "maximum punch speed")) << "the punch could not follow";

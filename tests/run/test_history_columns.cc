@@ -54,7 +54,7 @@ namespace hotpress::run
     const auto         n = plain.names();
     EXPECT_EQ(n.front(), "time_s");
     EXPECT_EQ(n.back(), "wall_time_s");
-    EXPECT_EQ(n.size(), 36u); // with the envelope density, radius growth and solid volume error
+    EXPECT_EQ(n.size(), 37u); // with the envelope density, radius growth, solid volume error and mass scaling
     EXPECT_EQ(std::set<std::string>(n.begin(), n.end()).size(), n.size()); // unique
     // stresses in MPa, lengths in m, rates per s
     for (const char *c : {"punch_stress_MPa", "die_radial_stress_MPa", "specimen_height_m", "die_radius_m",
