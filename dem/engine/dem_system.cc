@@ -256,16 +256,12 @@ namespace hotpress::dem
     const double   k = std::min(1.0, mass_scaling_ / beta);
     for (std::size_t p = 0; p < P.size(); ++p)
       {
-        // the expressions of ParticleStore::add, so a run built at beta has
-        // bitwise the masses of one switched to it
-        const double m = P.mass[p];
-        P.inv_mass[p]    = 1.0 / (beta * m);
-        P.inv_inertia[p] = 1.0 / (beta * 0.4 * m * P.r0[p] * P.r0[p]);
+        P.set_scaled_inertia(p, beta);
         P.vx[p] *= k, P.vy[p] *= k, P.vz[p] *= k;
         P.wx[p] *= k, P.wy[p] *= k, P.wz[p] *= k;
       }
     for (std::size_t c = 0; c < pairs_.i.size(); ++c)
-      pairs_.m_star[c] = 1.0 / (P.inv_mass[pairs_.i[c]] + P.inv_mass[pairs_.j[c]]);
+      pairs_.m_star[c] = P.pair_effective_mass(pairs_.i[c], pairs_.j[c]);
     max_inv_mass_ = *std::max_element(P.inv_mass.begin(), P.inv_mass.end());
     mass_scaling_ = beta;
   }

@@ -140,7 +140,6 @@ namespace hotpress::dem
     /// force, and in a process run the same force handed over to the punch
     /// while loading (docs/model.md section 7).
     void   set_gravity(double g) { gravity_ = g; }
-    double gravity() const { return gravity_; }
     /// Changes the mass scaling to beta: masses and moments of inertia become
     /// beta m and beta (2/5) m r0^2 (as built); made heavier, the particles
     /// keep their momenta, made lighter their velocities, so the switch never

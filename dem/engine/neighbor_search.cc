@@ -128,7 +128,7 @@ namespace hotpress::dem
         P.i[k] = i, P.j[k] = j;
         // R* of the reference radii with their growth (docs/model.md section 4.8)
         P.sqrt_R0[k] = Pp.sqrt_reference_reduced_radius(i, j);
-        P.m_star[k]  = 1.0 / (Pp.inv_mass[i] + Pp.inv_mass[j]);
+        P.m_star[k]  = Pp.pair_effective_mass(i, j);
         // advance through old pairs that disappeared (bonded ones count as broken)
         while (o < old.size() && pair_key(old.i[o], old.j[o]) < keys[k])
           {

@@ -18,8 +18,9 @@ namespace hotpress::dem
     growth.push_back(1.0);
     const double m = density * (4.0 / 3.0) * M_PI * radius0 * radius0 * radius0; // real mass
     mass.push_back(m);
-    inv_mass.push_back(1.0 / (mass_scaling * m));
-    inv_inertia.push_back(1.0 / (mass_scaling * 0.4 * m * radius0 * radius0)); // solid sphere
+    inv_mass.push_back(0.0);
+    inv_inertia.push_back(0.0);
+    set_scaled_inertia(mass.size() - 1, mass_scaling);
     id.push_back(identifier);
   }
 

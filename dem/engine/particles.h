@@ -40,6 +40,21 @@ namespace hotpress::dem
       const double a = grown_reference_radius(i), b = grown_reference_radius(j);
       return std::sqrt(a * b / (a + b));
     }
+    /// Sets particle p's mass-scaled inverse mass 1/(beta m) and inverse
+    /// moment of inertia 1/(beta (2/5) m r0^2) (solid sphere): the one place
+    /// of these expressions, so a store built at beta and one switched to it
+    /// hold bitwise the same values.
+    void set_scaled_inertia(const std::size_t p, const double beta)
+    {
+      const double m = mass[p];
+      inv_mass[p]    = 1.0 / (beta * m);
+      inv_inertia[p] = 1.0 / (beta * 0.4 * m * r0[p] * r0[p]);
+    }
+    /// The mass-scaled effective mass m* = 1/(1/m_i + 1/m_j) of a pair [kg].
+    double pair_effective_mass(const std::size_t i, const std::size_t j) const
+    {
+      return 1.0 / (inv_mass[i] + inv_mass[j]);
+    }
     /// Every member, for checkpoints (run/checkpoint.h).
     auto tie()
     {
