@@ -45,7 +45,7 @@ namespace hotpress::app
       return opt == "--set" || opt == "--output" || opt == "-o" || opt == "--vary" ||
              opt == "--resume" || opt == "--particles" || opt == "--threads" || opt == "--steps" ||
              opt == "--range" || opt == "--repeats" || opt == "--reference" || opt == "--specimens" ||
-             opt == "--format" || opt == "--tolerance" ||
+             opt == "--format" || opt == "--tolerance" || opt == "--cases" || opt == "--process" ||
              opt == "--time" || opt == "--field" || opt == "--tooling-field" || opt == "--size";
     }
 
@@ -375,8 +375,9 @@ namespace hotpress::app
        "Rendered offscreen by VTK; without an X display (DISPLAY unset) under a virtual one\n"
        "started with xvfb-run (Debian packages xvfb, xauth).",
        command_snapshot},
-      {"bench", "time the DEM loop on packed specimens (ns per particle-step)",
-       "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] [--set ...]",
+      {"bench", "time the DEM loop on packed specimens (ns per particle-step) and process I",
+       "hotpress bench [SCENE] [--specimens A.csv,B.csv] [--threads 1,2] [--steps N] [--repeats R] "
+       "[--cases cold,bonded,process] [--process SCENE] [--set ...]",
        "Loads each specimen (default: the scene's, then inputs/specimens/large.csv if present)\n"
        "to the scene's pressure with the servo (Process/loading time, load hold time), then\n"
        "times the force and integration loop under load for each thread count from the same\n"
@@ -384,6 +385,14 @@ namespace hotpress::app
        "  bench: specimen=S particles=N threads=T steps=K repeats=R ns_per_particle_step=X\n"
        "(the minimum over R repeats). SCENE defaults to inputs/cold_compaction.prm (NiAl,\n"
        "30 MPa, 20 degC): the workload of the LAMMPS/LIGGGHTS peer comparison (README.md, Speed).\n"
+       "The same packing bonded and sintering (heated at once to the scene's sintering\n"
+       "temperature, or 1400 degC below activation; every touching contact bonds; K settling\n"
+       "steps, then K timed steps, mass conservation included):\n"
+       "  bench: specimen=S particles=N threads=T state=bonded ns_per_particle_step=X steps=K repeats=R\n"
+       "And the whole run of --process SCENE (default inputs/process_I.prm), one thread, no\n"
+       "plots, in a temporary directory:\n"
+       "  bench: process=process_I threads=1 steps=K process_I_wall_s=X\n"
+       "--cases: which of cold, bonded, process to run (default all three).\n"
        "SIGINT/SIGTERM stop it within a few steps; the lines printed are the cases measured.",
        bench::command_bench},
       {"study", "run a scene at several levels of entries: error against the finest, cost",

@@ -1,9 +1,10 @@
 # benchmarks: speed measurements (own targets, not tests).
 
-# `hotpress bench`: the DEM loop on packed specimens (linked into the executable).
+# `hotpress bench`: the DEM loop on packed specimens, cold and bonded, and the whole
+# process I (linked into the executable).
 add_library(hotpress_bench dem_bench.cc)
 target_include_directories(hotpress_bench PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hotpress_bench PUBLIC hotpress_scene hotpress_dem)
+target_link_libraries(hotpress_bench PUBLIC hotpress_scene hotpress_dem hotpress_run)
 hotpress_use_deal_ii(hotpress_bench)
 
 # Cost of one tooling solve per coupling step (direct and CG-AMG):
