@@ -96,7 +96,7 @@ namespace hotpress::run
         // 1. schedule: the loading hold ends once the packing is at rest
         if (schedule_.stage() == coupling::Stage::loading &&
             L.t - schedule_.stage_start() >= sched.loading_time + sched.load_hold_time && L.steps % 100 == 0)
-          L.at_rest = dem::measure(s, measure_options_).energy_ratio < sched.rest_energy_ratio;
+          L.at_rest = dem::energy_ratio(s) < sched.rest_energy_ratio;
         const coupling::Stage before = schedule_.stage();
         if (schedule_.update(L.t, L.at_rest))
           on_stage_change(before);
@@ -203,7 +203,7 @@ namespace hotpress::run
     if (++L.slow_flow_updates % 10 == 1)
       {
         constexpr double quasi_static = 1e-2;
-        const double     ratio        = dem::measure(*dem_, measure_options_).energy_ratio;
+        const double     ratio        = dem::energy_ratio(*dem_);
         if (ratio < quasi_static / 3.0)
           L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
         else if (ratio > quasi_static)

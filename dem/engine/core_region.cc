@@ -102,6 +102,20 @@ namespace hotpress::dem
       const double v[3] = {e[1] * u[2] - e[2] * u[1], e[2] * u[0] - e[0] * u[2],
                            e[0] * u[1] - e[1] * u[0]};
       constexpr int n_theta = 16;
+      // the slice angles' cosines and sines, once (the same values as computed in place)
+      struct Angles
+      {
+        std::array<double, n_theta> c{}, s{};
+        Angles()
+        {
+          for (int k = 0; k < n_theta; ++k)
+            {
+              const double phi = 2.0 * M_PI * (k + 0.5) / n_theta;
+              c[k] = std::cos(phi), s[k] = std::sin(phi);
+            }
+        }
+      };
+      static const Angles angles;
       const auto   &gt = gl8();
       const auto   &gu = gl4();
       const double  tm = 0.5 * (t0 + r), th = 0.5 * (r - t0);
@@ -119,8 +133,7 @@ namespace hotpress::dem
               const double rr = std::sqrt(rho2 * q);
               for (int c = 0; c < n_theta; ++c)
                 {
-                  const double phi = 2.0 * M_PI * (c + 0.5) / n_theta;
-                  const double cu = rr * std::cos(phi), cv = rr * std::sin(phi);
+                  const double cu = rr * angles.c[c], cv = rr * angles.s[c];
                   const double px = s[0] + e[0] * t + u[0] * cu + v[0] * cv;
                   const double py = s[1] + e[1] * t + u[1] * cu + v[1] * cv;
                   const double pz = s[2] + e[2] * t + u[2] * cu + v[2] * cv;

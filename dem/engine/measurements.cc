@@ -47,11 +47,12 @@ namespace hotpress::dem
     Measurements         m;
     m.time_s        = system.time();
     m.temperature_K = system.temperature();
-    const Envelope e = envelope(P);
+    const Envelope e = options.geometry ? envelope(P) : Envelope{};
     m.radius_x = e.rx, m.radius_y = e.ry, m.height = e.h;
     m.volume           = M_PI * e.rx * e.ry * e.h;
-    m.envelope_relative_density = relative_density(system);
+    if (options.geometry)
     {
+      m.envelope_relative_density = relative_density(system);
       double margin = options.core_margin;
       if (margin < 0.0)
         margin = P.size() ? *std::max_element(P.r.begin(), P.r.end()) : 0.0;
@@ -151,12 +152,19 @@ namespace hotpress::dem
       m.top_stress = R.normal_force[top_punch] / W.face_area();
     if (W.present[bottom_punch] && W.radius > 0.0)
       m.bottom_stress = R.normal_force[bottom_punch] / W.face_area();
-    if (W.present[die_wall] && W.radius > 0.0)
+    if (W.present[die_wall] && W.radius > 0.0 && options.geometry)
       {
         const double band = 2.0 * M_PI * W.radius * e.h; // bore area the compact touches
         m.radial_stress     = R.normal_force[die_wall] / band;
         m.wall_shear_stress = R.die_axial_friction / band;
       }
     return m;
+  }
+
+  double energy_ratio(const DemSystem &system)
+  {
+    MeasureOptions o;
+    o.geometry = false;
+    return measure(system, o).energy_ratio;
   }
 } // namespace hotpress::dem

@@ -51,9 +51,16 @@ namespace hotpress::dem
     /// Margin of the core region from the die wall and the punch faces [m];
     /// < 0: the largest particle radius.
     double core_margin = -1.0;
+    /// false: energies, contacts and stresses only (no envelope, core density
+    /// or solid volume: the geometric fields stay 0), for the quasi-static
+    /// checks of the run loop
+    bool geometry = true;
   };
 
   Measurements measure(const DemSystem &system, const MeasureOptions &options = {});
+
+  /// Kinetic over elastic energy (Measurements::energy_ratio) alone.
+  double energy_ratio(const DemSystem &system);
 
   /// Relative density of a particle set (helper for generators/tests).
   double relative_density(const DemSystem &system, double *volume = nullptr);
