@@ -20,13 +20,18 @@
 // particle to its neighbours' growth is weighted by its own mass fraction,
 // and each particle's balance is dominated by its own free surface.
 //
-// Newton sweeps in each step of the DEM, warm-started at the last radius,
+// One Newton sweep in each step of the DEM, warm-started at the last radius,
 //   r <- r - f_p / f_p',  f_p' = 4 pi r^2 - sum_bonds w_p 2 pi r_p h_p,
 // with dV_lens/dr_p = 2 pi r_p h_p (the part of sphere p's surface inside the
-// other sphere, beyond the radical plane). Each sweep uses the neighbours'
-// radii of the sweep before (Jacobi); sweeps repeat until every particle's
-// volume is right to 1e-14 (at most 4 sweeps; the residual left, if any, is
-// in solid_volume_error and is corrected at the next step).
+// other sphere, beyond the radical plane), the neighbours' radii those of the
+// step before (Jacobi). What one sweep leaves (the coupling to the
+// neighbours' growth in the same step) is part of the next step's f_p, so it
+// does not accumulate: it stays of the order of one step's lens growth and is
+// in solid_volume_error (<= 1.5e-6 measured on process I while the bonds flow). Why one: the
+// sweeps repeated to a 1e-14 tolerance never reached it in 55 245 of 56 556
+// steps of process I (the Jacobi coupling converges slowly), cost 30 % of the
+// run at 4 sweeps a step, and one sweep gives the same densities within 1e-4
+// (docs/model.md section 4.8).
 //
 // The growth is geometric: it adds to each bond's viscous overlap and its
 // largest overlap, so it makes neither an elastic force nor a neck (the
@@ -50,12 +55,7 @@ namespace hotpress::dem
   namespace
   {
     constexpr std::uint8_t lost_volume = PairContacts::bonded | PairContacts::broken;
-    // Newton sweeps per step: the first from the warm start leaves a residual
-    // of the order of the square of the step's change; the sweeps stop once no
-    // particle's volume is off by more than the tolerance (relative), i.e. at
-    // round-off, which one or two sweeps reach.
-    constexpr int    max_mass_sweeps      = 4;
-    constexpr double mass_sweep_tolerance = 1e-14;
+    constexpr int          mass_sweeps = 1; // Newton-Jacobi sweeps per DEM step (see above)
   }
 
   void DemSystem::conserve_mass()
@@ -75,8 +75,7 @@ namespace hotpress::dem
       if ((C.flags[k] & lost_volume) && C.maxwell[k].delta_v > 0.0)
         viscous_distance_[k] = P.r[C.i[k]] + P.r[C.j[k]] - C.maxwell[k].delta_v * s;
     bool any_exhausted = false;
-    // Newton sweeps (Jacobi) until every particle's volume is right to round-off
-    for (int sweep = 0; sweep < max_mass_sweeps; ++sweep)
+    for (int sweep = 0; sweep < mass_sweeps; ++sweep)
       {
         // 1. each particle's share of its lenses, its derivative, its surface inside neighbours
         lost_sum_.assign(n, 0.0);
@@ -98,7 +97,6 @@ namespace hotpress::dem
             lost_sum_[j] += wj * V, dlost_sum_[j] += wj * Aj, inside_sum_[j] += Aj;
           }
         // 2. a Newton step of each particle's radius
-        double worst = 0.0; // largest |f_p| / particle volume before the step
         for (std::size_t p = 0; p < n; ++p)
           {
             if (exhausted_[p] || (lost_sum_[p] == 0.0 && P.growth[p] == 1.0))
@@ -111,8 +109,7 @@ namespace hotpress::dem
                 exhausted_[p] = 1, any_exhausted = true;
                 continue;
               }
-            const double V_mass = sphere_volume(r_mass);
-            const double f      = sphere_volume(r) - lost_sum_[p] - V_mass;
+            const double f = sphere_volume(r) - lost_sum_[p] - sphere_volume(r_mass);
             // no growth below the unsintered radius nor beyond g_max; at most
             // maximum_growth_per_step in one time step
             const double r0s   = r_start_[p];
@@ -120,12 +117,9 @@ namespace hotpress::dem
                                             std::min(r_mass * g_max, (1.0 + step_limit) * r0s));
             if (r_new == r)
               continue;
-            worst       = std::max(worst, std::fabs(f) / V_mass);
             P.growth[p] = r_new / r_mass;
             P.r[p]      = r_mass * P.growth[p];
           }
-        if (worst < mass_sweep_tolerance)
-          break;
       }
     bool   any    = false;
     double max_dr = 0.0;

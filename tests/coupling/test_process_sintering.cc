@@ -119,8 +119,8 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
   // mass conservation (docs/model.md section 4.8): the particles' radii grow so
   // that the spheres less their lenses keep the volume of their mass. A short
   // process to 1150 degC (up to rho ~ 0.84, before the pores close) with the
-  // per-step growth limiter idle: the solid volume is kept to the Newton
-  // sweeps' tolerance while the bonds sinter
+  // per-step growth limiter idle: the solid volume is kept to the lag of the
+  // one Newton sweep a step while the bonds sinter
   const std::vector<std::string> process = {
     "Process/heating rate [degC/min]=200", "Process/holding time [min]=4",
     "Process/cooling rate [degC/min]=200", "Process/final temperature [degC]=400",
@@ -144,7 +144,10 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
               "sintering, mean radius growth up to %.4f, relative density %.4f (envelope %.4f)\n",
               worst, g_max, h.rho.back(), rho_env.back());
   EXPECT_GT(g_max, 3e-3) << "the bonded particles grew";
-  EXPECT_LT(worst, 1e-8) << "the solid volume is conserved";
+  // one Newton sweep a step lags by a part of one step's lens growth
+  // (docs/model.md section 4.8): measured 2.9e-7, against -1e-2 lost without
+  // mass conservation
+  EXPECT_LT(worst, 1e-6) << "the solid volume is conserved while sintering";
   // the reference's model (overlaps counted twice) loses solid volume into lenses
   std::vector<std::string> without = process;
   without.push_back("Sintering/mass conservation=false");
