@@ -184,33 +184,54 @@ namespace hotpress::run
       }
   }
 
-  /// The slow-flow mass scaling (docs/model.md section 6.6): while cooling,
-  /// beta = beta0 min(cap, (D_peak/D_eff)^2), so that a bond's viscous
-  /// relaxation time (~ 1/D_eff) over the inertial time (~ sqrt(beta)) never
-  /// falls below its value at the hottest point of the run, where beta0 is
-  /// validated; frozen (D_eff = 0), the cap; never faster than the guard
-  /// below allows. Updated with the time step.
+  /// The slow-flow mass scaling (docs/model.md section 6.6): after loading
+  /// (heating, holding, cooling), beta = beta0 min(cap, (D_ref/D_eff)^2), so
+  /// that a bond's viscous relaxation time (~ 1/D_eff) over the inertial time
+  /// (~ sqrt(beta)) never falls below its value at the hottest point of the
+  /// run, where beta0 is validated: D_ref the larger of the largest D_eff so
+  /// far and the D_eff of the schedule's peak temperature (known before the
+  /// peak is reached); frozen (D_eff = 0), the cap; never faster than the
+  /// guard below allows. Updated with the time step.
   void ProcessRun::update_slow_flow_mass_scaling()
   {
     const auto  &in  = scene_.dem.dem.integration;
     const double cap = in.slow_flow_mass_scaling_cap;
-    if (!(cap > 1.0) || schedule_.stage() != coupling::Stage::cooling || !(s_.loop.peak_diffusivity > 0.0))
+    const auto   stage = schedule_.stage();
+    if (!(cap > 1.0) || stage == coupling::Stage::loading || stage == coupling::Stage::unloading ||
+        stage == coupling::Stage::finished)
       return;
-    // the guard: beta rises only while the packing is quasi-static, checked
-    // every 10th update (kinetic/elastic below a third of the quasi-static
-    // bound 1e-2: the limit may grow 4x; above it: it falls 4x, down to beta0)
-    LoopState &L = s_.loop;
-    if (++L.slow_flow_updates % 10 == 1)
+    LoopState   &L     = s_.loop;
+    const double D_ref = std::max(L.peak_diffusivity, dem_->effective_diffusivity_at(schedule_.peak_temperature()));
+    if (!(D_ref > 0.0))
+      return;
+    // the guard: beta rises only while the packing is quasi-static. The
+    // kinetic/elastic ratio is measured at every update; where the packing
+    // moves at a pace the flow sets, the kinetic energy grows as beta, so
+    // above the quasi-static bound 1e-2 the limit falls at once to the beta
+    // that gives a third of the bound (down to beta0); below a third of the
+    // bound it may grow 4x, every 10th update
+    ++L.slow_flow_updates;
+    {
+      constexpr double quasi_static = 1e-2;
+      const double     ratio        = dem::energy_ratio(*dem_);
+      const double     now          = dem_->mass_scaling() / in.mass_scaling;
+      if (ratio > quasi_static)
+        L.slow_flow_limit = std::max(1.0, std::min(L.slow_flow_limit, now * quasi_static / (3.0 * ratio)));
+      else if (ratio < quasi_static / 3.0 && L.slow_flow_updates % 10 == 1)
+        L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
+    }
+    // and beta0 while the contact law changes: from the last update before
+    // T_act to the end of the activation interval, while heating (the
+    // friction springs let go and the driving force comes in: the packing
+    // rearranges at a pace of its own, docs/model.md section 6.6)
+    if (stage == coupling::Stage::heating)
       {
-        constexpr double quasi_static = 1e-2;
-        const double     ratio        = dem::energy_ratio(*dem_);
-        if (ratio < quasi_static / 3.0)
-          L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
-        else if (ratio > quasi_static)
-          L.slow_flow_limit = std::max(1.0, L.slow_flow_limit / 4.0);
+        const double T_next = schedule_.temperature(L.t + in.time_step_interval * L.dt);
+        if (T_next >= dem_->material().activation_temperature && dem_->activation_weight(dem_->temperature()) < 1.0)
+          L.slow_flow_limit = 1.0;
       }
     const double D      = dem_->effective_diffusivity();
-    const double factor = std::min(L.slow_flow_limit, D > 0.0 ? std::pow(L.peak_diffusivity / D, 2) : cap);
+    const double factor = std::min(L.slow_flow_limit, D > 0.0 ? std::pow(D_ref / D, 2) : cap);
     const double beta   = in.mass_scaling * std::max(1.0, factor);
     // in steps of at least 2 % (each switch keeps the momenta)
     if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)

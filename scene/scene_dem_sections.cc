@@ -203,8 +203,9 @@ namespace hotpress::scene
                       "'mass scaling': keeps the loading quasi-static (kinetic/elastic energy below 1e-2);\n"
                       "the run switches to 'mass scaling' when heating starts, momenta kept (docs/model.md section 6).");
     prm.declare_entry("slow-flow mass scaling cap", "100", P::in_range(1, 1e6, ""),
-                      "While cooling, beta rises as (D_peak/D_eff)^2 (the bonds' viscous relaxation slows down),\n"
-                      "at most this factor times 'mass scaling'; 1: off (docs/model.md section 6.6).");
+                      "After loading, beta rises as (D_ref/D_eff)^2 where the bonds' viscous relaxation is slower\n"
+                      "than at the hottest point (D_ref), at most this factor times 'mass scaling', while the\n"
+                      "packing stays quasi-static (kinetic/elastic energy below 1e-2); 1: off (docs/model.md section 6.6).");
     prm.declare_entry("safety factor", "0.5", P::Number(0, 1, "", P::Number::End::open),
                       "C in dt = C min sqrt(m*/k) over the contacts.");
     prm.declare_entry("maximum time step [s]", "10", P::positive(1e6, "s"), "Upper bound on dt.");

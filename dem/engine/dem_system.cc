@@ -174,18 +174,28 @@ namespace hotpress::dem
     // smooth activation (docs/model.md section 4.10): w = x^2 (3 - 2x), x = (T - T_act)/dT_a in [0, 1]
     // scales the diffusivity (the current w) and the driving force and the release of the
     // friction springs (the highest w reached: they do not come back on cooling)
-    {
-      const double dTa = parameters_.sintering.activation_interval;
-      const double x   = dTa > 0.0 ? std::clamp((T - material_.activation_temperature) / dTa, 0.0, 1.0)
-                                   : (T >= material_.activation_temperature ? 1.0 : 0.0);
-      activation_weight_ = x * x * (3.0 - 2.0 * x);
-      if (diffusion_active_)
-        activation_reached_ = std::max(activation_reached_, activation_weight_);
-    }
+    activation_weight_ = activation_weight(T);
+    if (diffusion_active_)
+      activation_reached_ = std::max(activation_reached_, activation_weight_);
     D_eff_            = material_.effective_diffusivity(T) * activation_weight_;
     // the sintering state is built the first time it can be needed
     if (diffusion_active_ && pairs_.maxwell.size() != pairs_.size())
       pairs_.maxwell.resize(pairs_.size());
+  }
+
+  double DemSystem::activation_weight(const double T) const
+  {
+    const double dTa = parameters_.sintering.activation_interval;
+    const double x   = dTa > 0.0 ? std::clamp((T - material_.activation_temperature) / dTa, 0.0, 1.0)
+                                 : (T >= material_.activation_temperature ? 1.0 : 0.0);
+    return x * x * (3.0 - 2.0 * x);
+  }
+
+  double DemSystem::effective_diffusivity_at(const double T) const
+  {
+    return maxwell_ && T >= material_.activation_temperature
+             ? material_.effective_diffusivity(T) * activation_weight(T)
+             : 0.0;
   }
 
   bool DemSystem::needs_rebuild() const

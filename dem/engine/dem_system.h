@@ -135,6 +135,11 @@ namespace hotpress::dem
     double radius_scale() const { return radius_scale_; }
     /// D_eff of the sintering law now, activation weight included [m^3/s].
     double effective_diffusivity() const { return D_eff_; }
+    /// D_eff at temperature @p T [K] (0 below T_act or without sintering) [m^3/s].
+    double effective_diffusivity_at(double T) const;
+    /// w(T) of the smooth activation, 0 below T_act, 1 above the interval
+    /// (docs/model.md section 4.10).
+    double activation_weight(double T) const;
     int    threads() const { return threads_; }
     /// The body acceleration [m/s^2, along -z]: the generator's settling
     /// force, and in a process run the same force handed over to the punch

@@ -57,6 +57,10 @@ namespace
     // checks it), and one mass scaling keeps them 3x cheaper
     overrides.push_back("Time integration/loading mass scaling=1e17");
     overrides.push_back("Pressure control/maximum loading speed [um/min]=6");
+    // nor does the slow-flow mass scaling: its guard follows the measured
+    // kinetic energy, so two tooling models would run at different time
+    // steps and their history rows at times up to a step (0.5 s) apart
+    overrides.push_back("Time integration/slow-flow mass scaling cap=1");
     const hotpress::testing::SceneRun sr = hotpress::testing::run_input(scene_file, std::move(overrides), "coupled/" + name);
     RunRecord               r;
     r.summary            = sr.result.summary;

@@ -73,6 +73,44 @@ TEST(Process, RelativeDensityUnchangedWhileHeatingBelowActivation)
   EXPECT_LT(max_env, 2e-3);
 }
 
+TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)
+{
+  // docs/model.md section 6.6: heating below T_act the bonds are frozen and
+  // beta rises to the cap (100 beta0) under the quasi-static guard; from the
+  // last update before T_act through the activation interval (683 -> 833 degC)
+  // it is beta0; the density follows the run at beta0 throughout
+  const std::vector<std::string> stop = {"Run/stop time [min]=60"};
+  std::vector<std::string>       off  = stop;
+  off.push_back("Time integration/slow-flow mass scaling cap=1");
+  const History h    = run_case("slow_flow_heating", stop);
+  const History ref  = run_case("slow_flow_heating_off", off);
+  const auto    beta = h.table.numeric_column("mass_scaling");
+  const auto    ke   = h.table.numeric_column("kinetic_elastic_ratio");
+  const double  beta0 = 1e17, T_act = 683.0; // inputs/process_I.prm, `hotpress material`
+  double        frozen_max = 0.0, active_max = 0.0, ke_frozen = 0.0, d_rho = 0.0;
+  ASSERT_EQ(h.t.size(), ref.t.size());
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    {
+      if (h.stage[k] != "heating")
+        continue;
+      if (h.T[k] < T_act - 50.0)
+        frozen_max = std::max(frozen_max, beta[k] / beta0), ke_frozen = std::max(ke_frozen, ke[k]);
+      else if (h.T[k] >= T_act)
+        active_max = std::max(active_max, beta[k] / beta0);
+      d_rho = std::max(d_rho, std::fabs(h.rho[k] - ref.rho[k]));
+    }
+  const auto steps = h.table.numeric_column("steps"), steps_ref = ref.table.numeric_column("steps");
+  std::printf("[process] slow-flow mass scaling to 60 min: beta/beta0 up to %.0f below T_act "
+              "(kinetic/elastic <= %.1e), %.0f from T_act; %.0f steps against %.0f at beta0, "
+              "density within %.1e\n",
+              frozen_max, ke_frozen, active_max, steps.back(), steps_ref.back(), d_rho);
+  EXPECT_NEAR(frozen_max, 100.0, 1e-9) << "the cap is reached while the bonds are frozen";
+  EXPECT_LT(ke_frozen, 1e-2 / 3.0) << "quasi-static while it rises";
+  EXPECT_NEAR(active_max, 1.0, 1e-12) << "beta0 through the activation interval";
+  EXPECT_LT(steps.back(), 0.6 * steps_ref.back());
+  EXPECT_LT(d_rho, 2e-3) << "the densities of the run at beta0";
+}
+
 namespace
 {
   // the short process, run once for the tests that read it
