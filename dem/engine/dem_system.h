@@ -267,7 +267,7 @@ namespace hotpress::dem
     double time_             = 0.0;
     int    threads_          = 1;
     // scratch of conserve_mass() (not state)
-    std::vector<double>       lost_sum_, dlost_sum_, inside_sum_, grown_, r_start_, viscous_distance_;
+    std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
     std::vector<std::uint8_t> exhausted_;
   };
 } // namespace hotpress::dem

@@ -55,9 +55,12 @@ namespace hotpress::dem
   namespace
   {
     constexpr std::uint8_t lost_volume = PairContacts::bonded | PairContacts::broken;
-    constexpr int          mass_sweeps = 1; // Newton-Jacobi sweeps per DEM step (see above)
   }
 
+  // Passes as in the force loop (dem_system.cc, step()): each contact's lens
+  // on its own, then each particle gathers its contacts in increasing contact
+  // order (the incidence lists), so the sums, and the results, are the same
+  // for any number of threads.
   void DemSystem::conserve_mass()
   {
     ParticleStore &P = particles_;
@@ -67,65 +70,68 @@ namespace hotpress::dem
     const double phi_min    = parameters_.sintering.minimum_free_surface;
     const double g_max      = parameters_.sintering.maximum_radius_growth;
     const double step_limit = parameters_.sintering.maximum_growth_per_step;
-    r_start_.assign(P.r.begin(), P.r.end());
-    grown_.assign(n, 0.0);
+    grown_.resize(n);
     exhausted_.assign(n, 0);
-    viscous_distance_.assign(m, 0.0);
+    lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
+    // 1. each bond's lens at the distance of its viscous overlap, the mass
+    //    share of particle i, the parts of the spheres' surfaces inside the other
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t k = 0; k < m; ++k)
-      if ((C.flags[k] & lost_volume) && C.maxwell[k].delta_v > 0.0)
-        viscous_distance_[k] = P.r[C.i[k]] + P.r[C.j[k]] - C.maxwell[k].delta_v * s;
-    bool any_exhausted = false;
-    for (int sweep = 0; sweep < mass_sweeps; ++sweep)
       {
-        // 1. each particle's share of its lenses, its derivative, its surface inside neighbours
-        lost_sum_.assign(n, 0.0);
-        dlost_sum_.assign(n, 0.0);
-        inside_sum_.assign(n, 0.0);
-        for (std::size_t k = 0; k < m; ++k)
+        const std::uint32_t i = C.i[k], j = C.j[k];
+        const double        ri = P.r[i], rj = P.r[j];
+        const double        dv = (C.flags[k] & lost_volume) && C.maxwell[k].delta_v > 0.0
+                                   ? ri + rj - C.maxwell[k].delta_v * s
+                                   : 0.0;
+        if (!(dv > 0.0))
           {
-            const double dv = viscous_distance_[k];
-            if (!(dv > 0.0))
-              continue;
-            const std::uint32_t i = C.i[k], j = C.j[k];
-            const double        ri = P.r[i], rj = P.r[j];
-            const Lens          L  = lens(ri, rj, dv);
-            const double        mi = P.r0[i] * P.r0[i] * P.r0[i], mj = P.r0[j] * P.r0[j] * P.r0[j];
-            const double        wi = mi / (mi + mj), wj = 1.0 - wi;
-            const double        Ai = 2.0 * M_PI * ri * L.h_i, Aj = 2.0 * M_PI * rj * L.h_j;
-            const double        V  = L.volume();
-            lost_sum_[i] += wi * V, dlost_sum_[i] += wi * Ai, inside_sum_[i] += Ai;
-            lost_sum_[j] += wj * V, dlost_sum_[j] += wj * Aj, inside_sum_[j] += Aj;
+            lens_volume_[k] = lens_share_i_[k] = lens_area_i_[k] = lens_area_j_[k] = 0.0;
+            continue;
           }
-        // 2. a Newton step of each particle's radius
-        for (std::size_t p = 0; p < n; ++p)
-          {
-            if (exhausted_[p] || (lost_sum_[p] == 0.0 && P.growth[p] == 1.0))
-              continue;
-            const double r = P.r[p], r_mass = P.r0[p] * s, sphere_area = 4.0 * M_PI * r * r;
-            const double fp = sphere_area - dlost_sum_[p];
-            if (sweep == 0 && (!(sphere_area - inside_sum_[p] > phi_min * sphere_area) ||
-                               P.growth[p] >= g_max))
-              {
-                exhausted_[p] = 1, any_exhausted = true;
-                continue;
-              }
-            const double f = sphere_volume(r) - lost_sum_[p] - sphere_volume(r_mass);
-            // no growth below the unsintered radius nor beyond g_max; at most
-            // maximum_growth_per_step in one time step
-            const double r0s   = r_start_[p];
-            const double r_new = std::clamp(r - f / fp, std::max(r_mass, (1.0 - step_limit) * r0s),
-                                            std::min(r_mass * g_max, (1.0 + step_limit) * r0s));
-            if (r_new == r)
-              continue;
-            P.growth[p] = r_new / r_mass;
-            P.r[p]      = r_mass * P.growth[p];
-          }
+        const Lens   L  = lens(ri, rj, dv);
+        const double mi = P.r0[i] * P.r0[i] * P.r0[i], mj = P.r0[j] * P.r0[j] * P.r0[j];
+        lens_volume_[k]  = L.volume();
+        lens_share_i_[k] = mi / (mi + mj);
+        lens_area_i_[k]  = 2.0 * M_PI * ri * L.h_i;
+        lens_area_j_[k]  = 2.0 * M_PI * rj * L.h_j;
       }
-    bool   any    = false;
-    double max_dr = 0.0;
+    // 2. each particle's share of its lenses, its derivative and its surface
+    //    inside its neighbours, and one Newton step of its radius (Jacobi)
+    bool   any_exhausted = false, any = false;
+    double max_dr        = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
+  reduction(|| : any_exhausted, any) reduction(max : max_dr)
     for (std::size_t p = 0; p < n; ++p)
       {
-        grown_[p] = P.r[p] - r_start_[p];
+        double lost = 0.0, dlost = 0.0, inside = 0.0;
+        for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
+          {
+            const std::uint32_t code = incidence_[e];
+            const std::uint32_t k    = code >> 1;
+            const double        w    = code & 1u ? 1.0 - lens_share_i_[k] : lens_share_i_[k];
+            const double        A    = code & 1u ? lens_area_j_[k] : lens_area_i_[k];
+            lost += w * lens_volume_[k], dlost += w * A, inside += A;
+          }
+        grown_[p] = 0.0;
+        if (lost == 0.0 && P.growth[p] == 1.0)
+          continue;
+        const double r = P.r[p], r_mass = P.r0[p] * s, sphere_area = 4.0 * M_PI * r * r;
+        if (!(sphere_area - inside > phi_min * sphere_area) || P.growth[p] >= g_max)
+          {
+            exhausted_[p] = 1, any_exhausted = true;
+            continue;
+          }
+        const double f  = sphere_volume(r) - lost - sphere_volume(r_mass);
+        const double fp = sphere_area - dlost;
+        // no growth below the unsintered radius nor beyond g_max; at most
+        // maximum_growth_per_step in one time step
+        const double r_new = std::clamp(r - f / fp, std::max(r_mass, (1.0 - step_limit) * r),
+                                        std::min(r_mass * g_max, (1.0 + step_limit) * r));
+        if (r_new == r)
+          continue;
+        P.growth[p] = r_new / r_mass;
+        P.r[p]      = r_mass * P.growth[p];
+        grown_[p]   = P.r[p] - r;
         if (grown_[p] != 0.0)
           any = true, max_dr = std::max(max_dr, std::fabs(grown_[p]));
       }
@@ -134,6 +140,7 @@ namespace hotpress::dem
     // 3. the growth is geometric: into the viscous and largest overlaps of the
     //    bonds (at T0), R* of every contact follows the radii
     const double inv_s = 1.0 / s;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::size_t k = 0; k < m; ++k)
       {
         const std::uint32_t i = C.i[k], j = C.j[k];

@@ -111,6 +111,31 @@ TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)
   EXPECT_LT(d_rho, 2e-3) << "the densities of the run at beta0";
 }
 
+TEST(Process, SinteringResultsDoNotDependOnTheThreadCount)
+{
+  // bonded Maxwell contacts and mass conservation (each contact's lens, then
+  // each particle gathers its contacts in a fixed order): one and two threads
+  // give the same history, bit for bit, through activation into the hold
+  const std::vector<std::string> common = {
+    "Process/heating rate [degC/min]=200", "Process/sintering temperature [degC]=1150",
+    "Run/stop time [min]=10"};
+  std::vector<std::string> one = common, two = common;
+  one.push_back("Run/threads=1");
+  two.push_back("Run/threads=2");
+  const History a = run_case("threads_1", one);
+  const History b = run_case("threads_2", two);
+  ASSERT_EQ(a.t.size(), b.t.size());
+  const auto growth = a.table.numeric_column("radius_growth");
+  EXPECT_GT(growth.back(), 1e-4) << "mass conservation was at work";
+  for (const std::string column : {"relative_density", "radius_growth", "solid_volume_error",
+                                   "punch_stress_MPa", "mean_neck_ratio", "steps"})
+    {
+      const auto x = a.table.numeric_column(column), y = b.table.numeric_column(column);
+      for (std::size_t k = 0; k < x.size(); ++k)
+        EXPECT_EQ(x[k], y[k]) << column << " at t = " << a.t[k] << " s";
+    }
+}
+
 namespace
 {
   // the short process, run once for the tests that read it
