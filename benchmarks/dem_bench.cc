@@ -194,8 +194,7 @@ namespace hotpress::bench
           if (r.interrupted)
             throw Interrupted("bench stopped by " + stop_signal_name() +
                               ": the lines printed above are the cases measured; the process run was dropped");
-          const std::vector<double> st = read_csv(dir + "/history.csv").numeric_column("steps");
-          steps = st.empty() ? 0 : std::uint64_t(st.back());
+          steps = std::uint64_t(r.summary.at("results").at("steps").number());
         }
       catch (...)
         {

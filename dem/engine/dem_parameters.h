@@ -57,10 +57,11 @@ namespace hotpress::dem
     /// the punch's pace grows with beta; the run switches to mass_scaling
     /// when heating starts (docs/model.md section 6).
     double   loading_mass_scaling = 1.0e15;
-    /// Slow-flow mass scaling (docs/model.md section 6.6): while cooling, beta
-    /// rises as (D_peak / D_eff)^2, D_peak the largest effective diffusivity
-    /// of the run, so the ratio of a bond's viscous relaxation time to the
-    /// inertial time never falls below its value at the hottest point; at
+    /// Slow-flow mass scaling (docs/model.md section 6.6): after loading, beta
+    /// rises as (D_ref / D_eff)^2, D_ref the larger of the run's largest and
+    /// the schedule peak's effective diffusivity, so the ratio of a bond's
+    /// viscous relaxation time to the inertial time never falls below its
+    /// value at the hottest point, while the packing stays quasi-static; at
     /// most this factor times mass_scaling (1: off).
     double   slow_flow_mass_scaling_cap = 100.0;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)

@@ -51,22 +51,22 @@ namespace hotpress::dem
     m.radius_x = e.rx, m.radius_y = e.ry, m.height = e.h;
     m.volume           = M_PI * e.rx * e.ry * e.h;
     if (options.geometry)
-    {
-      m.envelope_relative_density = relative_density(system);
-      double margin = options.core_margin;
-      if (margin < 0.0)
-        margin = P.size() ? *std::max_element(P.r.begin(), P.r.end()) : 0.0;
-      const CoreRegion core = core_region(system, margin);
-      m.core_density        = !core.empty();
-      m.relative_density    = m.core_density ? core_solid_fraction(system, core).fraction
-                                             : m.envelope_relative_density;
-      m.core_radius = core.radius, m.core_height = core.z_max - core.z_min;
-      double g = 0.0;
-      for (const double v : P.growth)
-        g += v - 1.0;
-      m.mean_growth        = P.size() ? g / double(P.size()) : 0.0;
-      m.solid_volume_error = system.solid_volume() / system.mass_volume() - 1.0;
-    }
+      {
+        m.envelope_relative_density = relative_density(system);
+        double margin = options.core_margin;
+        if (margin < 0.0)
+          margin = P.size() ? *std::max_element(P.r.begin(), P.r.end()) : 0.0;
+        const CoreRegion core = core_region(system, margin);
+        m.core_density        = !core.empty();
+        m.relative_density    = m.core_density ? core_solid_fraction(system, core).fraction
+                                               : m.envelope_relative_density;
+        m.core_radius = core.radius, m.core_height = core.z_max - core.z_min;
+        double g = 0.0;
+        for (const double v : P.growth)
+          g += v - 1.0;
+        m.mean_growth        = P.size() ? g / double(P.size()) : 0.0;
+        m.solid_volume_error = system.solid_volume() / system.mass_volume() - 1.0;
+      }
 
     // kinetic energy (scaled masses) and finiteness
     for (std::size_t p = 0; p < P.size(); ++p)
@@ -98,7 +98,8 @@ namespace hotpress::dem
             ++m.contacts, ++m.bonded;
             if (st.capped)
               ++m.capped;
-            neck_ratios.push_back(st.neck / (2.0 * C.sqrt_R0[k] * C.sqrt_R0[k])); // a / rbar (both at T0)
+            if (options.geometry)
+              neck_ratios.push_back(st.neck / (2.0 * C.sqrt_R0[k] * C.sqrt_R0[k])); // a / rbar (both at T0)
             // (2/5) |F_e delta_e| of the Maxwell spring
             m.elastic_energy += MaxwellSintering::spring_energy(E_star, std::sqrt(R_star), st.delta_e);
           }

@@ -51,9 +51,9 @@ namespace hotpress::dem
     /// Margin of the core region from the die wall and the punch faces [m];
     /// < 0: the largest particle radius.
     double core_margin = -1.0;
-    /// false: energies, contacts and stresses only (no envelope, core density
-    /// or solid volume: the geometric fields stay 0), for the quasi-static
-    /// checks of the run loop
+    /// false: energies, contacts and punch stresses only (no envelope, core
+    /// density, solid volume, die stresses or neck statistics: those fields
+    /// stay 0), for the quasi-static checks of the run loop
     bool geometry = true;
   };
 
