@@ -191,48 +191,55 @@ namespace hotpress::run
   /// run, where beta0 is validated: D_ref the larger of the largest D_eff so
   /// far and the D_eff of the schedule's peak temperature (known before the
   /// peak is reached); frozen (D_eff = 0), the cap; never faster than the
-  /// guard below allows. Updated with the time step.
+  /// guard below allows. While the contact law changes (the activation
+  /// interval, heating) beta is at most beta0 and the guard may take it down
+  /// to beta0 times the activation floor. Updated with the time step.
   void ProcessRun::update_slow_flow_mass_scaling()
   {
-    const auto  &in  = scene_.dem.dem.integration;
-    const double cap = in.slow_flow_mass_scaling_cap;
+    const auto  &in    = scene_.dem.dem.integration;
+    const double cap   = in.slow_flow_mass_scaling_cap;
+    const double floor = in.activation_mass_scaling_floor;
     const auto   stage = schedule_.stage();
-    if (!(cap > 1.0) || stage == coupling::Stage::loading || stage == coupling::Stage::unloading ||
-        stage == coupling::Stage::finished)
+    if ((!(cap > 1.0) && !(floor < 1.0)) || stage == coupling::Stage::loading ||
+        stage == coupling::Stage::unloading || stage == coupling::Stage::finished)
       return;
     LoopState   &L     = s_.loop;
     const double D_ref = std::max(L.peak_diffusivity, dem_->effective_diffusivity_at(schedule_.peak_temperature()));
     if (!(D_ref > 0.0))
       return;
-    // the guard: beta rises only while the packing is quasi-static. The
-    // kinetic/elastic ratio is measured at every update; where the packing
-    // moves at a pace the flow sets, the kinetic energy grows as beta, so
-    // above the quasi-static bound 1e-2 the limit falls at once to the beta
-    // that gives a third of the bound (down to beta0); below a third of the
-    // bound it may grow 4x, every 10th update
-    ++L.slow_flow_updates;
-    {
-      constexpr double quasi_static = 1e-2;
-      const double     ratio        = dem::energy_ratio(*dem_);
-      const double     now          = dem_->mass_scaling() / in.mass_scaling;
-      if (ratio > quasi_static)
-        L.slow_flow_limit = std::max(1.0, std::min(L.slow_flow_limit, now * quasi_static / (3.0 * ratio)));
-      else if (ratio < quasi_static / 3.0 && L.slow_flow_updates % 10 == 1)
-        L.slow_flow_limit = std::min(cap, 4.0 * L.slow_flow_limit);
-    }
-    // and beta0 while the contact law changes: from the last update before
-    // T_act to the end of the activation interval, while heating (the
-    // friction springs let go and the driving force comes in: the packing
-    // rearranges at a pace of its own, docs/model.md section 6.6)
+    // the contact law changes from the last update before T_act to the end of
+    // the activation interval, while heating: the friction springs let go and
+    // the driving force comes in, the packing rearranges at a pace of its own
+    bool activating = false;
     if (stage == coupling::Stage::heating)
       {
         const double T_next = schedule_.temperature(L.t + in.time_step_interval * L.dt);
-        if (T_next >= dem_->material().activation_temperature && dem_->activation_weight(dem_->temperature()) < 1.0)
-          L.slow_flow_limit = 1.0;
+        activating = T_next >= dem_->material().activation_temperature &&
+                     dem_->activation_weight(dem_->temperature()) < 1.0;
       }
+    const double lowest = activating ? floor : 1.0, highest = activating ? 1.0 : cap;
+    // the guard: beta rises only while the packing is quasi-static. The
+    // kinetic/elastic ratio is measured at every update; where the packing
+    // moves at a pace the flow sets, the kinetic energy grows as beta, so
+    // above the bound (1e-2; half of it while activating, so that the reactive
+    // cut keeps the ratio below 1e-2) the limit falls at once to the beta that
+    // gives a third of it (a quarter while activating), down to 'lowest';
+    // below that (a sixteenth while activating, where 4x lands on the quarter)
+    // it may grow 4x, every 10th update
+    ++L.slow_flow_updates;
+    {
+      const double bound = activating ? 0.5e-2 : 1e-2, target = activating ? 0.25e-2 : bound / 3.0;
+      const double ratio = dem::energy_ratio(*dem_);
+      const double now   = dem_->mass_scaling() / in.mass_scaling;
+      if (ratio > bound)
+        L.slow_flow_limit = std::min(L.slow_flow_limit, now * target / ratio);
+      else if (ratio < (activating ? target / 4.0 : target) && L.slow_flow_updates % 10 == 1)
+        L.slow_flow_limit = 4.0 * L.slow_flow_limit;
+      L.slow_flow_limit = std::clamp(L.slow_flow_limit, lowest, highest);
+    }
     const double D      = dem_->effective_diffusivity();
     const double factor = std::min(L.slow_flow_limit, D > 0.0 ? std::pow(D_ref / D, 2) : cap);
-    const double beta   = in.mass_scaling * std::max(1.0, factor);
+    const double beta   = in.mass_scaling * std::max(lowest, factor);
     // in steps of at least 2 % (each switch keeps the momenta)
     if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)
       dem_->set_mass_scaling(beta);

@@ -206,6 +206,10 @@ namespace hotpress::scene
                       "After loading, beta rises as (D_ref/D_eff)^2 where the bonds' viscous relaxation is slower\n"
                       "than at the hottest point (D_ref), at most this factor times 'mass scaling', while the\n"
                       "packing stays quasi-static (kinetic/elastic energy below 1e-2); 1: off (docs/model.md section 6.6).");
+    prm.declare_entry("activation mass scaling floor", "0.01", P::in_range(1e-6, 1, ""),
+                      "While the contact law changes (the activation interval while heating) the same guard may\n"
+                      "lower beta down to this fraction of 'mass scaling', keeping the kinetic/elastic energy of\n"
+                      "the bonds' first flow below a quarter of the bound; 1: 'mass scaling' there (docs/model.md section 6.6).");
     prm.declare_entry("safety factor", "0.5", P::Number(0, 1, "", P::Number::End::open),
                       "C in dt = C min sqrt(m*/k) over the contacts.");
     prm.declare_entry("maximum time step [s]", "10", P::positive(1e6, "s"), "Upper bound on dt.");
@@ -253,6 +257,7 @@ namespace hotpress::scene
     i.mass_scaling            = pt.number("mass scaling");
     i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);
     i.slow_flow_mass_scaling_cap = pt.number("slow-flow mass scaling cap");
+    i.activation_mass_scaling_floor = pt.number("activation mass scaling floor");
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
     i.time_step_interval      = unsigned(pt.integer("time step update interval"));

@@ -64,6 +64,11 @@ namespace hotpress::dem
     /// value at the hottest point, while the packing stays quasi-static; at
     /// most this factor times mass_scaling (1: off).
     double   slow_flow_mass_scaling_cap = 100.0;
+    /// The smallest beta/mass_scaling the same guard may set while the contact
+    /// law changes (the activation interval while heating), where the bonds'
+    /// first flow would otherwise carry kinetic energy above the quasi-static
+    /// bound (1: mass_scaling there) (docs/model.md section 6.6).
+    double   activation_mass_scaling_floor = 0.01;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
     double   max_time_step        = 10.0;   ///< upper bound on dt [s]
     unsigned time_step_interval   = 50;     ///< steps between dt updates

@@ -78,7 +78,8 @@ TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)
   // docs/model.md section 6.6: heating below T_act the bonds are frozen and
   // beta rises to the cap (100 beta0) under the quasi-static guard; from the
   // last update before T_act through the activation interval (683 -> 833 degC)
-  // it is beta0; the density follows the run at beta0 throughout
+  // it is at most beta0 (the guard may take it lower there); the density
+  // follows the run at beta0 throughout
   const std::vector<std::string> stop = {"Run/stop time [min]=60"};
   std::vector<std::string>       off  = stop;
   off.push_back("Time integration/slow-flow mass scaling cap=1");
@@ -101,12 +102,12 @@ TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)
     }
   const auto steps = h.table.numeric_column("steps"), steps_ref = ref.table.numeric_column("steps");
   std::printf("[process] slow-flow mass scaling to 60 min: beta/beta0 up to %.0f below T_act "
-              "(kinetic/elastic <= %.1e), %.0f from T_act; %.0f steps against %.0f at beta0, "
+              "(kinetic/elastic <= %.1e), %.2f from T_act; %.0f steps against %.0f at beta0, "
               "density within %.1e\n",
               frozen_max, ke_frozen, active_max, steps.back(), steps_ref.back(), d_rho);
   EXPECT_NEAR(frozen_max, 100.0, 1e-9) << "the cap is reached while the bonds are frozen";
   EXPECT_LT(ke_frozen, 1e-2 / 3.0) << "quasi-static while it rises";
-  EXPECT_NEAR(active_max, 1.0, 1e-12) << "beta0 through the activation interval";
+  EXPECT_LE(active_max, 1.0 + 1e-12) << "at most beta0 through the activation interval";
   EXPECT_LT(steps.back(), 0.6 * steps_ref.back());
   EXPECT_LT(d_rho, 2e-3) << "the densities of the run at beta0";
 }
@@ -266,4 +267,61 @@ TEST(Process, ActivationIsSmoothForThePackingAndThePunches)
       kr_max = std::max(kr_max, kr[k]);
   std::printf("[process] activation at once: kinetic/elastic energy up to %.2e\n", kr_max);
   EXPECT_GT(kr_max, 2.0 * ke_max);
+}
+
+TEST(Process, ActivationWithWallFrictionAt5MPaIsQuasiStatic)
+{
+  // the scene as shipped (wall friction 0.2) at 5 MPa, the hardest case of
+  // processes I-VI: through the activation interval the slow-flow guard
+  // lowers beta below 'mass scaling' where the bonds' first flow would carry
+  // kinetic energy (docs/model.md section 6.6; measured 8.9e-2 at beta0
+  // alone): kinetic/elastic below 1e-2, the top punch within 10 % of its
+  // 5 MPa. The bottom punch follows the wall friction's reversal (16.9 ->
+  // 3.9 MPa): that course is the quasi-static physics of the wall, the same
+  // with ten times lighter particles.
+  const double T_act = 683.0, T_end = T_act + 150.0;
+  struct Course
+  {
+    double ke_max = 0.0, top_dev = 0.0, bot_before = NAN, bot_min = INFINITY;
+    std::vector<double> bot;
+  };
+  auto course = [&](const std::string &name, const std::vector<std::string> &extra) {
+    std::vector<std::string> o = {"Process/pressure [MPa]=5", "Run/stop time [min]=57"};
+    o.insert(o.end(), extra.begin(), extra.end());
+    const History h   = run_case(name, o);
+    const auto    ke  = h.table.numeric_column("kinetic_elastic_ratio");
+    const auto    top = h.table.numeric_column("punch_stress_MPa");
+    const auto    bot = h.table.numeric_column("bottom_punch_stress_MPa");
+    Course        c;
+    for (std::size_t k = 0; k < h.t.size(); ++k)
+      {
+        if (h.stage[k] != "heating")
+          continue;
+        if (h.T[k] < T_act)
+          c.bot_before = bot[k];
+        else if (h.T[k] <= T_end)
+          {
+            c.ke_max  = std::max(c.ke_max, ke[k]);
+            c.top_dev = std::max(c.top_dev, std::fabs(top[k] / 5.0 - 1.0));
+            c.bot_min = std::min(c.bot_min, bot[k]);
+            c.bot.push_back(bot[k]);
+          }
+      }
+    return c;
+  };
+  const Course a = course("activation_5MPa", {});
+  std::printf("[process] activation at 5 MPa with wall friction: kinetic/elastic <= %.2e, top punch "
+              "within %.1f %% of 5 MPa, bottom punch %.2f -> min %.2f MPa\n",
+              a.ke_max, 100 * a.top_dev, a.bot_before, a.bot_min);
+  ASSERT_GT(a.bot.size(), 10u) << "the run went through the activation interval";
+  EXPECT_LT(a.ke_max, 1e-2);
+  EXPECT_LT(a.top_dev, 0.10);
+  EXPECT_LT(a.bot_min, 0.5 * a.bot_before) << "the wall friction reverses";
+  const Course b = course("activation_5MPa_light", {"Time integration/mass scaling=1e16"});
+  double       apart = 0.0;
+  for (std::size_t k = 0; k < std::min(a.bot.size(), b.bot.size()); ++k)
+    apart = std::max(apart, std::fabs(a.bot[k] - b.bot[k]));
+  std::printf("[process] with beta0 / 10: kinetic/elastic <= %.2e, bottom punch within %.2f MPa\n",
+              b.ke_max, apart);
+  EXPECT_LT(apart, 0.5) << "the bottom punch's course does not depend on the inertia (10 % of 5 MPa)";
 }
