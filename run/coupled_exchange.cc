@@ -38,6 +38,20 @@ namespace hotpress::run
     return ts;
   }
 
+  void ProcessRun::check_bore_strain(const coupling::ToolingState &ts) const
+  {
+    const double limit = scene_.coupling.max_bore_strain;
+    if (std::fabs(ts.bore_radial_strain) > limit)
+      throw RunStopped(
+        "run stopped: the die's bore radial strain reached " + format_number(ts.bore_radial_strain, 4) +
+        " at t = " + format_number(s_.loop.t / 60.0, 5) + " min, beyond 'Coupling/maximum bore strain' = " +
+        format_number(limit, 4) +
+        ": the tooling is modelled as linear, small-strain elasticity, which does not hold there (the DEM "
+        "die would follow a bore the model cannot describe). Make the die stiffer ('Tooling/Graphite/Young's "
+        "modulus [GPa]') or the pressure lower; raise 'Coupling/maximum bore strain' only to explore beyond "
+        "the model's validity");
+  }
+
   /// Staggered exchange at time t: the wall stresses averaged over the
   /// interval just ended and the temperature at the end of the next give
   /// the bore strain there; the DEM die radius is interpolated between.
@@ -47,6 +61,7 @@ namespace hotpress::run
     const double                 t_next = t + scene_.coupling.interval;
     const coupling::PowderLoads  l      = interval_loads(schedule_.temperature(t_next), initial);
     const coupling::ToolingState ts     = solve_tooling(l);
+    check_bore_strain(ts);
     // (e0 is read after t0 has moved to t: the strain held at t1 when t >= t1)
     I.bore.t0 = t, I.bore.e0 = initial ? ts.bore_radial_strain : I.bore.at(t);
     I.bore.t1 = t_next, I.bore.e1 = ts.bore_radial_strain;
@@ -98,6 +113,7 @@ namespace hotpress::run
     for (const auto &row : trial.rows())
       out_.history_row(row);
     InterfaceState &I     = s_.interface;
+    check_bore_strain(last_ts);
     I.tooling_state       = last_ts;
     I.last_loads          = last_l;
     I.last_iterations     = fp.iterations;

@@ -81,6 +81,9 @@ namespace hotpress::run
     // the exchanges with the tooling (coupled_exchange.cc)
     coupling::PowderLoads  interval_loads(double T, bool initial) const;
     coupling::ToolingState solve_tooling(const coupling::PowderLoads &l);
+    /// Stops the run when an exchange's bore strain is beyond the small-strain
+    /// tooling model ('Coupling/maximum bore strain').
+    void check_bore_strain(const coupling::ToolingState &ts) const;
     void                   exchange(double t, bool initial);
     void                   iterated_interval();
 

@@ -166,6 +166,9 @@ namespace hotpress::scene
     double         tolerance       = 1e-6;  ///< interface residual (bore strain) [-]
     unsigned       max_iterations  = 20;
     unsigned       anderson_depth  = 3;
+    /// Largest |bore radial strain| the linear (small-strain) tooling model is
+    /// used at; beyond it a coupled run stops with a diagnostic [-].
+    double         max_bore_strain = 0.05;
     static void    declare(dealii::ParameterHandler &prm);
     void           parse(const dealii::ParameterHandler &prm);
   };

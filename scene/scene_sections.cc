@@ -308,6 +308,9 @@ namespace hotpress::scene
                       "(under 30 MPa the bore strain of the graphite die is ~1e-4, so 1e-8 is ~1e-4 relative).");
     prm.declare_entry("max iterations", "20", Integer(1, 1000), "Iterated scheme: iterations per interval at most.");
     prm.declare_entry("Anderson depth", "3", Integer(0, 50), "Iterated scheme: Anderson acceleration subspace (0: plain fixed point).");
+    prm.declare_entry("maximum bore strain", "0.05", P::positive(10, ""),
+                      "The tooling model is linear, small-strain elasticity: a coupled run whose bore radial strain\n"
+                      "passes this value stops with a diagnostic (the graphite die under 30 MPa: ~7e-3).");
     prm.leave_subsection();
   }
 
@@ -319,6 +322,7 @@ namespace hotpress::scene
     tolerance      = s.number("tolerance");
     max_iterations = unsigned(s.integer("max iterations"));
     anderson_depth = unsigned(s.integer("Anderson depth"));
+    max_bore_strain = s.number("maximum bore strain");
   }
 
   // ---------------------------------------------------------------- Output

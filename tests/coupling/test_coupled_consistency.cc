@@ -92,8 +92,10 @@ namespace
     return d;
   }
 
+  // graphite modulus / 100: a test of the coupling's stability, with bore
+  // strains of 0.02-0.2, so beyond the small-strain bound a run keeps by default
   const std::vector<std::string> soft_die = {
-    "Tooling/Graphite/Young's modulus [GPa]=20:0.105, 1400:0.115"};
+    "Tooling/Graphite/Young's modulus [GPa]=20:0.105, 1400:0.115", "Coupling/maximum bore strain=1"};
 } // namespace
 
 TEST(Coupled, StiffNonExpandingToolingReproducesRigidWalls)

@@ -34,14 +34,16 @@ namespace
     double                   mass_change = NAN;
   };
 
-  Outcome run_case(const std::string &name, std::vector<std::string> overrides)
+  /// Runs inputs/extreme/<name>.prm into test_output/extreme/<name><suffix>.
+  Outcome run_case(const std::string &name, std::vector<std::string> overrides,
+                   const std::string &suffix = "")
   {
-    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "extreme" / name;
+    const fs::path dir = fs::path(HOTPRESS_BINARY_DIR) / "test_output" / "extreme" / (name + suffix);
     Outcome        o;
     try
       {
         const run::RunResult r =
-          hotpress::testing::run_input("extreme/" + name + ".prm", std::move(overrides), "extreme/" + name).result;
+          hotpress::testing::run_input("extreme/" + name + ".prm", std::move(overrides), "extreme/" + name + suffix).result;
         o.completed       = true;
         o.warnings        = r.warnings;
         o.mass_change     = r.summary.at("results").at("mass_relative_change").number();
@@ -205,6 +207,19 @@ TEST(Extreme, SoftDieCoupledIteratedIsStable)
   const Outcome o = run_case("soft_die_coupled", {"Run/stop time [min]=5"});
   expect_stable_or_diagnosed(o);
   ASSERT_TRUE(o.completed) << o.error;
+}
+
+TEST(Extreme, SoftDieBeyondTheSmallStrainToolingModelStopsNamingTheBoreStrain)
+{
+  // the soft die's bore strain is ~0.02 at 4 min of loading (0.05 at 8 min in
+  // the full scene): with the validity bound set below it, the run stops at an
+  // exchange and says why, instead of running on with a bore the linear
+  // tooling model cannot describe
+  const Outcome o = run_case("soft_die_coupled",
+                             {"Run/stop time [min]=5", "Coupling/maximum bore strain=0.01"}, "_bound");
+  ASSERT_FALSE(o.completed);
+  EXPECT_NE(o.error.find("bore radial strain"), std::string::npos) << o.error;
+  EXPECT_NE(o.error.find("'Coupling/maximum bore strain' = 0.01"), std::string::npos) << o.error;
 }
 
 TEST(Extreme, FreeSinteringWithoutLoadSaysNothingHoldsThePacking)
