@@ -206,6 +206,10 @@ namespace hotpress::scene
                       "After loading, beta rises as (D_ref/D_eff)^2 where the bonds' viscous relaxation is slower\n"
                       "than at the hottest point (D_ref), at most this factor times 'mass scaling', while the\n"
                       "packing stays quasi-static (kinetic/elastic energy below 1e-2); 1: off (docs/model.md section 6.6).");
+    prm.declare_entry("equal-period mass scaling", "false", Bool(),
+                      "On top of beta, particles smaller than the specimen's median radius r_m get their masses\n"
+                      "scaled by (r_m/r)^2, so that their contact periods are about those of the median particle\n"
+                      "and the smallest no longer set the time step (docs/model.md section 6.6).");
     prm.declare_entry("activation mass scaling floor", "0.01", P::in_range(1e-6, 1, ""),
                       "While the contact law changes (the activation interval while heating) the same guard may\n"
                       "lower beta down to this fraction of 'mass scaling', keeping the kinetic/elastic energy of\n"
@@ -258,6 +262,7 @@ namespace hotpress::scene
     i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);
     i.slow_flow_mass_scaling_cap = pt.number("slow-flow mass scaling cap");
     i.activation_mass_scaling_floor = pt.number("activation mass scaling floor");
+    i.equal_period_mass_scaling     = pt.flag("equal-period mass scaling");
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
     i.time_step_interval      = unsigned(pt.integer("time step update interval"));

@@ -69,6 +69,11 @@ namespace hotpress::dem
     /// first flow would otherwise carry kinetic energy above the quasi-static
     /// bound (1: mass_scaling there) (docs/model.md section 6.6).
     double   activation_mass_scaling_floor = 0.01;
+    /// Equal-period mass scaling (docs/model.md section 6.6): a particle of
+    /// reference radius r0 below the specimen's median r_m has its scaled mass
+    /// multiplied by (r_m / r0)^2 more, so that its contact periods are about
+    /// those of the median particle and the smallest no longer set the step.
+    bool     equal_period_mass_scaling = false;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
     double   max_time_step        = 10.0;   ///< upper bound on dt [s]
     unsigned time_step_interval   = 50;     ///< steps between dt updates

@@ -108,6 +108,14 @@ namespace hotpress::dem
     }
     max_r0_ = *std::max_element(particles_.r0.begin(), particles_.r0.end());
     min_r0_ = *std::min_element(particles_.r0.begin(), particles_.r0.end());
+    if (parameters_.integration.equal_period_mass_scaling)
+      {
+        std::vector<double> r = particles_.r0;
+        std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+        period_radius_ = r[r.size() / 2];
+        for (std::size_t p = 0; p < particles_.size(); ++p)
+          particles_.set_scaled_inertia(p, parameters_.integration.mass_scaling, period_factor(p));
+      }
     max_inv_mass_ = *std::max_element(particles_.inv_mass.begin(), particles_.inv_mass.end());
     mass_scaling_ = parameters_.integration.mass_scaling;
 
@@ -253,6 +261,14 @@ namespace hotpress::dem
     ++counters_.steps;
   }
 
+  double DemSystem::period_factor(const std::size_t p) const
+  {
+    if (!(period_radius_ > 0.0))
+      return 1.0;
+    const double q = period_radius_ / particles_.r0[p];
+    return std::max(1.0, q * q);
+  }
+
   void DemSystem::set_mass_scaling(const double beta)
   {
     if (!(beta >= 1.0) || !std::isfinite(beta))
@@ -266,7 +282,7 @@ namespace hotpress::dem
     const double   k = std::min(1.0, mass_scaling_ / beta);
     for (std::size_t p = 0; p < P.size(); ++p)
       {
-        P.set_scaled_inertia(p, beta);
+        P.set_scaled_inertia(p, beta, period_factor(p));
         P.vx[p] *= k, P.vy[p] *= k, P.vz[p] *= k;
         P.wx[p] *= k, P.wy[p] *= k, P.wz[p] *= k;
       }

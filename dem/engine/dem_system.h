@@ -247,6 +247,9 @@ namespace hotpress::dem
     DieWalls            walls_ref_;
     double              max_r0_     = 0.0;
     double              min_r0_     = 0.0;
+    double              period_radius_ = 0.0; ///< r_m of the equal-period mass scaling; 0: off [m]
+    /// The equal-period factor of particle p, max(1, (r_m/r0)^2) (1 when off).
+    double period_factor(std::size_t p) const;
     double              max_inv_mass_ = 0.0; ///< follows mass_scaling_
     double              mass_scaling_ = 1.0;  ///< beta now (state)
     double              max_disp2_  = 0.0; ///< since the last build, from the integrator

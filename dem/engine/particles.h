@@ -44,11 +44,13 @@ namespace hotpress::dem
     /// moment of inertia 1/(beta (2/5) m r0^2) (solid sphere): the one place
     /// of these expressions, so a store built at beta and one switched to it
     /// hold bitwise the same values.
-    void set_scaled_inertia(const std::size_t p, const double beta)
+    /// @p factor: a further, per-particle scaling (equal-period mass
+    /// scaling, docs/model.md section 6.6; 1: none).
+    void set_scaled_inertia(const std::size_t p, const double beta, const double factor = 1.0)
     {
-      const double m = mass[p];
-      inv_mass[p]    = 1.0 / (beta * m);
-      inv_inertia[p] = 1.0 / (beta * 0.4 * m * r0[p] * r0[p]);
+      const double m = mass[p], b = beta * factor;
+      inv_mass[p]    = 1.0 / (b * m);
+      inv_inertia[p] = 1.0 / (b * 0.4 * m * r0[p] * r0[p]);
     }
     /// The mass-scaled effective mass m* = 1/(1/m_i + 1/m_j) of a pair [kg].
     double pair_effective_mass(const std::size_t i, const std::size_t j) const

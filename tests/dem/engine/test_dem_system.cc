@@ -396,3 +396,32 @@ TEST(DemSystem, MassScalingSwitchKeepsMomentaAndMatchesASystemBuiltAtIt)
   EXPECT_EQ(s.mass_scaling(), 1e15);
   EXPECT_NEAR(s.stable_time_step() / dt17, 0.1, 1e-9);
 }
+
+TEST(DemSystem, EqualPeriodMassScalingMakesTheSmallParticlesHeavierByTheSquareOfTheRadiusRatio)
+{
+  // radii r, 2r, 4r: the median is 2r; the particle of radius r gets
+  // (2r/r)^2 = 4 times the scaled mass, the others none more (docs/model.md 6.6)
+  const double            r = 1e-6;
+  const std::vector<Ball> balls = {{0, 0, 0, r}, {10 * r, 0, 0, 2 * r}, {30 * r, 0, 0, 4 * r}};
+  DemParameters           off;
+  off.sintering.enabled = false;
+  DemParameters on = off;
+  on.integration.equal_period_mass_scaling = true;
+  DemSystem a(make_specimen(balls), material::PowderMaterial{}, off);
+  DemSystem b(make_specimen(balls), material::PowderMaterial{}, on);
+  auto ratios = [&]() {
+    std::vector<std::pair<double, double>> q; // (radius, inv_mass off / on)
+    for (std::size_t k = 0; k < a.particles().size(); ++k)
+      for (std::size_t l = 0; l < b.particles().size(); ++l)
+        if (b.particles().r0[l] == a.particles().r0[k])
+          q.push_back({a.particles().r0[k], a.particles().inv_mass[k] / b.particles().inv_mass[l]});
+    return q;
+  };
+  for (int pass = 0; pass < 2; ++pass)
+    {
+      for (const auto &[radius, f] : ratios())
+        EXPECT_NEAR(f, radius < 1.5 * r ? 4.0 : 1.0, 1e-12) << "radius " << radius << ", pass " << pass;
+      // a switch of beta keeps the per-particle factor
+      a.set_mass_scaling(1e15), b.set_mass_scaling(1e15);
+    }
+}
