@@ -28,11 +28,11 @@ namespace hotpress::run
     // into history.csv as a result
     if (!std::isfinite(ts.bore_radial_strain) || !std::isfinite(ts.ram_travel) ||
         !std::isfinite(ts.max_von_mises) || !std::isfinite(ts.max_hoop_stress))
-      throw RunStopped("run stopped: the tooling solution is not finite (bore strain " +
-                       format_number(ts.bore_radial_strain, 6) + ", largest von Mises stress " +
-                       format_number(ts.max_von_mises, 6) + " Pa at t = " + format_number(s_.loop.t, 6) +
-                       " s): the die cannot be computed. Check 'Tooling/Geometry' (every dimension of "
-                       "a real die, millimetres) and 'Tooling/Graphite' (Young's modulus, Poisson's ratio)");
+      stop_run("the tooling solution is not finite (bore strain " + format_number(ts.bore_radial_strain, 6) +
+                 ", largest von Mises stress " + format_number(ts.max_von_mises, 6) + " Pa at t = " +
+                 format_number(s_.loop.t, 6) + " s): the die cannot be computed",
+               "Check 'Tooling/Geometry' (every dimension of a real die, millimetres) and "
+               "'Tooling/Graphite' (Young's modulus, Poisson's ratio)");
     // balance of the interface: applied traction integral vs DEM stress x area
     s_.stats.balance_error = std::max(s_.stats.balance_error, coupling::interface_balance_error(l, ts));
     return ts;
@@ -42,14 +42,13 @@ namespace hotpress::run
   {
     const double limit = scene_.coupling.max_bore_strain;
     if (std::fabs(ts.bore_radial_strain) > limit)
-      throw RunStopped(
-        "run stopped: the die's bore radial strain reached " + format_number(ts.bore_radial_strain, 4) +
-        " at t = " + format_number(s_.loop.t / 60.0, 5) + " min, beyond 'Coupling/maximum bore strain' = " +
-        format_number(limit, 4) +
-        ": the tooling is modelled as linear, small-strain elasticity, which does not hold there (the DEM "
-        "die would follow a bore the model cannot describe). Make the die stiffer ('Tooling/Graphite/Young's "
-        "modulus [GPa]') or the pressure lower; raise 'Coupling/maximum bore strain' only to explore beyond "
-        "the model's validity");
+      stop_run("the die's bore radial strain reached " + format_number(ts.bore_radial_strain, 4) + " at t = " +
+                 format_number(s_.loop.t / 60.0, 5) + " min, beyond 'Coupling/maximum bore strain' = " +
+                 format_number(limit, 4) +
+                 ": the tooling is modelled as linear, small-strain elasticity, which does not hold there "
+                 "(the DEM die would follow a bore the model cannot describe)",
+               "Make the die stiffer ('Tooling/Graphite/Young's modulus [GPa]') or the pressure lower; raise "
+               "'Coupling/maximum bore strain' only to explore beyond the model's validity");
   }
 
   /// Staggered exchange at time t: the wall stresses averaged over the

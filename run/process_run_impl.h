@@ -36,6 +36,13 @@
 
 namespace hotpress::run
 {
+  /// Stops a run with a diagnostic naming the cause and what to change
+  /// ("run stopped: <cause>. <change>"); the outputs written so far are kept.
+  [[noreturn]] inline void stop_run(const std::string &cause, const std::string &change)
+  {
+    throw RunStopped("run stopped: " + cause + ". " + change);
+  }
+
   class ProcessRun
   {
   public:

@@ -24,12 +24,6 @@ namespace hotpress::run
   namespace
   {
     std::string num(const double v) { return format_number(v, 10); }
-
-    /// Stops a run with a diagnostic naming the cause and what to change.
-    [[noreturn]] void stop(const std::string &cause, const std::string &change)
-    {
-      throw RunStopped("run stopped: " + cause + ". " + change);
-    }
   } // namespace
 
   void ProcessRun::particle_loop()
@@ -250,12 +244,12 @@ namespace hotpress::run
   {
     const double t = s_.loop.t;
     if (!(t + s_.loop.dt > t))
-      stop("the time step " + num(s_.loop.dt) + " s no longer advances the clock at t = " + num(t) +
+      stop_run("the time step " + num(s_.loop.dt) + " s no longer advances the clock at t = " + num(t) +
              " s (the contacts are too stiff for the particle masses)",
            "Raise 'Time integration/mass scaling' or lower the particles' 'Powder/Young's modulus [GPa]'.");
     const double v = dem_->max_speed();
     if (!std::isfinite(v))
-      stop("non-finite particle velocities at t = " + num(t) +
+      stop_run("non-finite particle velocities at t = " + num(t) +
              " s (the explicit integration "
              "became unstable)",
            "Reduce 'Time integration/safety factor' or raise 'Time integration/mass scaling'.");
@@ -268,7 +262,7 @@ namespace hotpress::run
             const double rho = std::hypot(P.x[p], P.y[p]);
             if (rho > w.radius + P.r[p] || P.z[p] < w.z_bottom - P.r[p] ||
                 (w.present[dem::top_punch] && P.z[p] > w.z_top + P.r[p]))
-              stop("particle " + std::to_string(P.id[p]) + " left the die at t = " + num(t) +
+              stop_run("particle " + std::to_string(P.id[p]) + " left the die at t = " + num(t) +
                      " s (contacts too soft or too fast for the time step)",
                    "Reduce 'Time integration/safety factor' or 'Pressure control/maximum punch speed [um/min]'.");
           }
@@ -283,14 +277,14 @@ namespace hotpress::run
     const double rho_prev = L.current.relative_density, t_prev = L.last_row_time;
     L.current             = dem::measure(*dem_, measure_options_);
     if (!L.current.finite)
-      stop("the state became non-finite at t = " + num(L.t) + " s", "Reduce 'Time integration/safety factor'.");
+      stop_run("the state became non-finite at t = " + num(L.t) + " s", "Reduce 'Time integration/safety factor'.");
     // The envelope density counts overlapping volume twice: without mass
     // conservation (the reference's model) the neck cap a_max = rbar sin(Psi/2)
     // allows overlaps of ~0.45 rbar, a packing at ~1.1 "envelope density":
     // beyond 1.25 the state is not what the model describes.
     const double rho_env = L.current.envelope_relative_density;
     if (rho_env > 1.25 || rho_env <= 0.0 || !(L.current.relative_density > 0.0))
-      stop("envelope relative density " + num(rho_env) + " at t = " + num(L.t) +
+      stop_run("envelope relative density " + num(rho_env) + " at t = " + num(L.t) +
              " s is outside [0, 1.25]: overlaps have grown beyond what the sintering model describes",
            "Check the Powder entries (GB activation enthalpy, bond strength) and the Process pressure.");
     // a scene may stop earlier (Run/maximum relative density, e.g. 1): on the
@@ -300,7 +294,7 @@ namespace hotpress::run
     if (rho_max > scene_.run.max_relative_density)
       {
         const coupling::Stage stage = schedule_.stage();
-        stop("relative density " + num(rho_max) + " at t = " + num(L.t) + " s (" +
+        stop_run("relative density " + num(rho_max) + " at t = " + num(L.t) + " s (" +
                coupling::stage_name(stage) + ", " + format_number(units::kelvin_to_celsius(schedule_.temperature(L.t)), 5) +
                " degC) passes 'Run/maximum relative density' = " + num(scene_.run.max_relative_density) +
                " (docs/model.md sections 4.8 and 8.6); "
