@@ -30,7 +30,7 @@ namespace hotpress::dem
   inline double cap_volume(const double r, const double h)
   {
     const double hc = std::clamp(h, 0.0, 2.0 * r);
-    return M_PI * hc * hc * (3.0 * r - hc) / 3.0;
+    return (M_PI / 3.0) * hc * hc * (3.0 * r - hc); // a product: no division in the loop
   }
 
   /// The lens of two spheres and its caps.

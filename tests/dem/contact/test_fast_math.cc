@@ -23,7 +23,7 @@ TEST(FastMath, CubeRootMatchesTheLibraryToAFewUlp)
       const double x = std::pow(10.0, -300.0 + 600.0 * rng.uniform()) * (1.0 + rng.uniform());
       worst_fast = std::max(worst_fast, std::fabs(hotpress::dem::cbrt_fast(x) - std::cbrt(x)) / std::cbrt(x));
     }
-  EXPECT_LT(worst_fast, 1e-10);
+  EXPECT_LT(worst_fast, 2e-15); // the division-free Newton steps reach full precision
   EXPECT_EQ(hotpress::dem::cbrt_nonnegative(0.0), 0.0);
   EXPECT_EQ(hotpress::dem::cbrt_nonnegative(-1.0), 0.0);
   EXPECT_DOUBLE_EQ(hotpress::dem::cbrt_nonnegative(27.0), 3.0);
