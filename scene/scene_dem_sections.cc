@@ -188,6 +188,9 @@ namespace hotpress::scene
     prm.declare_entry("maximum growth per step", "1e-5", P::in_range(1e-9, 1e-2, ""),
                       "With mass conservation: the largest relative radius change in one time step; a residual\n"
                       "left by it is made up in later steps (history.csv: solid_volume_error).");
+    prm.declare_entry("mass conservation interval", "10", Integer(1, 1000),
+                      "With mass conservation: time steps between two sweeps of the radius balance; each sweep\n"
+                      "adds the growth of the steps since the last (docs/model.md section 4.8).");
     P::declare_choice(prm, "neck limit", "smaller particle", neck_limit_choices(), "The bound a_max on a neck:");
     prm.declare_entry("activation interval [degC]", "150", P::non_negative(1e4, "degC"),
                       "Smooth activation (docs/model.md section 4.10): above T_act the diffusivity, the driving\n"
@@ -216,6 +219,10 @@ namespace hotpress::scene
                       "the bonds' first flow below a quarter of the bound; 1: 'mass scaling' there (docs/model.md section 6.6).");
     prm.declare_entry("safety factor", "0.5", P::Number(0, 1, "", P::Number::End::open),
                       "C in dt = C min sqrt(m*/k) over the contacts.");
+    prm.declare_entry("time step floor coordination", "2", P::in_range(0, 1e9, ""),
+                      "The time step is at most that of a contact of the two smallest particles (free flight)\n"
+                      "while the packing has fewer contacts per particle than this; 1e9: always, 0: never\n"
+                      "(docs/model.md section 6.6). The specimen generator always applies it.");
     prm.declare_entry("maximum time step [s]", "10", P::positive(1e6, "s"), "Upper bound on dt.");
     prm.declare_entry("time step update interval", "50", Integer(1, 1000000), "Steps between updates of dt.");
     prm.declare_entry("neighbour skin [um]", "0.3", P::positive(1000, "um"),
@@ -255,6 +262,7 @@ namespace hotpress::scene
     dem.sintering.minimum_free_surface = ps.number("minimum free surface");
     dem.sintering.maximum_radius_growth   = ps.number("maximum radius growth");
     dem.sintering.maximum_growth_per_step = ps.number("maximum growth per step");
+    dem.sintering.mass_conservation_interval = unsigned(ps.integer("mass conservation interval"));
     dem.sintering.neck_limit           = neck_limit_choices().parse(ps.text("neck limit"));
     dem.sintering.activation_interval  = ps.number("activation interval [degC]");
     auto &i = dem.integration;
@@ -265,6 +273,7 @@ namespace hotpress::scene
     i.equal_period_mass_scaling     = pt.flag("equal-period mass scaling");
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
+    i.floor_coordination      = pt.number("time step floor coordination");
     i.time_step_interval      = unsigned(pt.integer("time step update interval"));
     i.skin                    = units::micrometre(pt.number("neighbour skin [um]"));
     i.background_damping_time = pt.number("background damping time [s]");

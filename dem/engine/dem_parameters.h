@@ -31,6 +31,11 @@ namespace hotpress::dem
     /// Bonded particles keep their mass: radii grow for the lens volumes of
     /// their bonds (docs/model.md §4); false: the reference's model.
     bool      mass_conservation = true;
+    /// Steps between two sweeps of the mass conservation: each sweep adds the
+    /// growth of the steps since the last one (its per-step bound scaled
+    /// with it); the radii change on the flow's time scale, minutes, not
+    /// the step's (docs/model.md section 4.8) [-].
+    unsigned  mass_conservation_interval = 10;
     /// A particle whose free surface falls below this fraction of its sphere
     /// (no room left for the matter its necks move) ends the sintering of its
     /// bonds [-] (with mass conservation).
@@ -81,6 +86,14 @@ namespace hotpress::dem
     /// Overlap (relative to the smallest radius) assumed for the time step when
     /// there are few contacts, so free flight still resolves impacts [-].
     double   reference_overlap    = 1.0e-3;
+    /// The floor applies while the packing has fewer contacts per particle
+    /// than this (2 x touching contacts, particle pairs and walls, over the
+    /// particles): a loose cloud in free flight, whose impacts the contacts
+    /// present cannot foresee. In a packing the contacts the step resolves
+    /// bound every particle's motion, and quasi-static contacts form at
+    /// overlaps far below the floor's (docs/model.md section 6.6) [-].
+    /// Infinity: always (the specimen generator).
+    double   floor_coordination   = 2.0;
     /// Background (mass-proportional) viscous damping: velocities and spins
     /// decay as exp(-t/tau); tau = 0 turns it off (the default for process
     /// runs; the specimen generator uses it to bring rattlers to rest) [s].

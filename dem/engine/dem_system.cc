@@ -252,7 +252,8 @@ namespace hotpress::dem
         gather_forces();
       }
     integrate(dt);
-    if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation)
+    if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
+        counters_.steps % parameters_.sintering.mass_conservation_interval == 0)
       conserve_mass(); // radii grow for the lens volumes the flow made (docs/model.md §4)
 
     sum_wall_reactions();

@@ -69,7 +69,9 @@ namespace hotpress::dem
     const double      s = radius_scale_;
     const double phi_min    = parameters_.sintering.minimum_free_surface;
     const double g_max      = parameters_.sintering.maximum_radius_growth;
-    const double step_limit = parameters_.sintering.maximum_growth_per_step;
+    // the bound on one step's growth, for the steps this sweep stands for
+    const double step_limit = parameters_.sintering.maximum_growth_per_step *
+                              double(parameters_.sintering.mass_conservation_interval);
     grown_.resize(n);
     exhausted_.assign(n, 0);
     lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);

@@ -17,6 +17,7 @@ namespace hotpress::dem
     const PairContacts  &P  = pairs_;
     const double kt_ratio = parameters_.contact.tangential_ratio;
     double       w2max    = 0.0;
+    std::size_t  touching = 0;
     for (std::size_t k = 0; k < P.size(); ++k)
       {
         const std::uint32_t  i = P.i[k], j = P.j[k];
@@ -29,6 +30,7 @@ namespace hotpress::dem
                                      : delta;
         if (!(d_kv > 0.0) && !bonded)
           continue;
+        ++touching;
         const double sqrt_R = P.sqrt_R0[k] * sqrt_scale_;
         double       k_n, k_t;
         if (bonded)
@@ -54,6 +56,7 @@ namespace hotpress::dem
         for (std::size_t k = 0; k < C.size(); ++k)
           if (C.kn[k] > 0.0)
             {
+              ++touching;
               const std::uint32_t p = C.p[k];
               const double k_t =
                 wall_law_[w].tangential_stiffness_from_normal(E_star_w_[w], G_star_w_[w], C.kn[k]);
@@ -63,15 +66,17 @@ namespace hotpress::dem
             }
       }
     // floor: a contact at the reference overlap between the two smallest
-    // particles, so that free flight (generation) still resolves impacts
-    {
-      const double r_min  = min_r0_ * radius_scale_;
-      const double R_star = 0.5 * r_min;
-      const double a_H    = std::sqrt(R_star * parameters_.integration.reference_overlap * r_min);
-      const double k_n    = KelvinVoigt::normal_stiffness(E_star_pp_, a_H);
-      const double inv_m  = 2.0 * max_inv_mass_;
-      w2max = std::max(w2max, k_n * inv_m * 3.5);
-    }
+    // particles, so that free flight (generation) still resolves impacts,
+    // while the packing has fewer contacts per particle than the bound
+    if (!(2.0 * double(touching) >= parameters_.integration.floor_coordination * double(Pp.size())))
+      {
+        const double r_min  = min_r0_ * radius_scale_;
+        const double R_star = 0.5 * r_min;
+        const double a_H    = std::sqrt(R_star * parameters_.integration.reference_overlap * r_min);
+        const double k_n    = KelvinVoigt::normal_stiffness(E_star_pp_, a_H);
+        const double inv_m  = 2.0 * max_inv_mass_;
+        w2max = std::max(w2max, k_n * inv_m * 3.5);
+      }
     const double cap = parameters_.integration.max_time_step;
     return std::min(cap, parameters_.integration.safety_factor / std::sqrt(w2max));
   }

@@ -138,6 +138,7 @@ namespace hotpress::dem
     p.contact.friction          = g.pouring_friction;
     p.die_wall.friction         = g.pouring_friction;
     p.punch.friction            = g.pouring_friction;
+    p.integration.floor_coordination = INFINITY; // free flight: the time-step floor always applies
     DemSystem s(cloud, material, p);
     // body force giving the settling stress at the bottom of a packing at
     // the expected poured density ~0.65 (acts on scaled masses)

@@ -96,7 +96,7 @@ TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)
         continue;
       if (h.T[k] < T_act - 50.0)
         frozen_max = std::max(frozen_max, beta[k] / beta0), ke_frozen = std::max(ke_frozen, ke[k]);
-      else if (h.T[k] >= T_act)
+      else if (h.T[k] >= T_act && h.T[k] < T_act + 150.0) // the activation interval
         active_max = std::max(active_max, beta[k] / beta0);
       d_rho = std::max(d_rho, std::fabs(h.rho[k] - ref.rho[k]));
     }
@@ -184,7 +184,8 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
   // that the spheres less their lenses keep the volume of their mass. A short
   // process to 1150 degC (up to rho ~ 0.84, before the pores close) with the
   // per-step growth limiter idle: the solid volume is kept to the lag of the
-  // one Newton sweep a step while the bonds sinter
+  // Newton sweep, one every 'mass conservation interval' steps (default 10),
+  // while the bonds sinter; with a sweep every step, to the lag of one step
   const std::vector<std::string> process = {
     "Process/heating rate [degC/min]=200", "Process/holding time [min]=4",
     "Process/cooling rate [degC/min]=200", "Process/final temperature [degC]=400",
@@ -208,10 +209,20 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
               "sintering, mean radius growth up to %.4f, relative density %.4f (envelope %.4f)\n",
               worst, g_max, h.rho.back(), rho_env.back());
   EXPECT_GT(g_max, 3e-3) << "the bonded particles grew";
-  // one Newton sweep a step lags by a part of one step's lens growth
-  // (docs/model.md section 4.8): measured 2.9e-7, against -1e-2 lost without
-  // mass conservation
-  EXPECT_LT(worst, 1e-6) << "the solid volume is conserved while sintering";
+  // a Newton sweep lags by a part of the lens growth since the last one
+  // (docs/model.md section 4.8), against -1e-2 lost without mass conservation
+  // the default interval lags by up to ten steps' growth: measured 4.2e-5
+  EXPECT_LT(worst, 1e-4) << "the solid volume is conserved while sintering (a sweep every 10 steps)";
+  std::vector<std::string> every_step = with_mc;
+  every_step.push_back("Sintering/mass conservation interval=1");
+  const History h1     = run_case("short_process_mass_every_step", every_step);
+  const auto    err1   = h1.table.numeric_column("solid_volume_error");
+  double        worst1 = 0.0;
+  for (std::size_t k = 0; k < err1.size(); ++k)
+    if (h1.stage[k] == "heating" || h1.stage[k] == "holding")
+      worst1 = std::max(worst1, std::fabs(err1[k]));
+  std::printf("[process] the same with a sweep every step: largest solid volume error %.2e\n", worst1);
+  EXPECT_LT(worst1, 1e-6) << "the solid volume is conserved while sintering (a sweep every step)";
   // the reference's model (overlaps counted twice) loses solid volume into lenses
   std::vector<std::string> without = process;
   without.push_back("Sintering/mass conservation=false");

@@ -425,3 +425,87 @@ TEST(DemSystem, EqualPeriodMassScalingMakesTheSmallParticlesHeavierByTheSquareOf
       a.set_mass_scaling(1e15), b.set_mass_scaling(1e15);
     }
 }
+
+// The time-step floor (docs/model.md section 6.6, time step in detail): a
+// contact of the two smallest particles at 1e-3 of the smallest radius, for
+// a loose cloud whose impacts its contacts cannot foresee; a packing with at
+// least 'floor coordination' contacts per particle is stepped by its own
+// contacts.
+TEST(DemSystem, TimeStepFloorAppliesToALooseCloudNotToAPacking)
+{
+  const double      r = 1.5e-6;
+  std::vector<Ball> cloud, lattice;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c)
+        {
+          cloud.push_back({3.0 * r * a, 3.0 * r * b, 3.0 * r * c, r});
+          // neighbours overlap by 2e-5 r, far below the floor's 1e-3 r: soft contacts
+          const double h = 2.0 * r * (1.0 - 1e-5);
+          lattice.push_back({h * a, h * b, h * c, r});
+        }
+  DemParameters p = frictionless_undamped();
+  auto step_of = [&](const std::vector<Ball> &balls, const double coordination) {
+    DemParameters q                  = p;
+    q.integration.floor_coordination = coordination;
+    DemSystem s(make_specimen(balls), material::PowderMaterial{}, q);
+    s.step(1e-9); // contact lists built
+    return s.stable_time_step();
+  };
+  const double floor_dt = step_of(cloud, 2.0); // no contacts: the floor
+  EXPECT_LT(floor_dt, p.integration.max_time_step);
+  EXPECT_EQ(step_of(cloud, 0.0), p.integration.max_time_step) << "no floor, no contact: the cap";
+  EXPECT_EQ(step_of(cloud, INFINITY), floor_dt);
+  // the lattice has 54 contacts for 27 particles (coordination 4 >= 2): its own step
+  const double own = step_of(lattice, 2.0), floored = step_of(lattice, INFINITY);
+  EXPECT_EQ(floored, floor_dt) << "the floor binds the soft contacts when forced";
+  EXPECT_GT(own, 2.0 * floored) << "the packing's soft contacts allow a longer step";
+  EXPECT_EQ(step_of(lattice, 5.0), floored) << "coordination 4 < 5: the floor applies";
+}
+
+// Mass conservation every 'interval' steps (docs/model.md section 4.8): the
+// radii change only at the sweeps, and a sweep every 10 steps follows the
+// balance of a sweep every step.
+TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
+{
+  Random            rng(11);
+  std::vector<Ball> balls;
+  for (int k = 0; k < 120; ++k)
+    balls.push_back({14e-6 * (rng.uniform() - 0.5), 14e-6 * (rng.uniform() - 0.5), 16e-6 * rng.uniform(),
+                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  const material::PowderMaterial m;
+  auto run = [&](const unsigned interval, std::vector<std::vector<double>> *radii) {
+    DemParameters p                            = DemParameters{};
+    p.integration.threads                      = 1;
+    p.sintering.mass_conservation_interval     = interval;
+    p.sintering.activation_interval            = 0.0;
+    p.sintering.maximum_growth_per_step        = 1e-2; // the limiter idle: the balance alone
+    DemSystem s(make_specimen(balls, 12e-6, 0.0, 14e-6), material::PowderMaterial{}, p);
+    for (int k = 0; k <= 400; ++k) // the last step (400) sweeps with either interval
+      {
+        s.set_temperature(k < 100 ? 300.0 : m.activation_temperature + 500.0);
+        s.walls().v_top = -4e-8;
+        s.step(0.05);
+        if (radii && k >= 100)
+          radii->push_back(s.particles().r);
+      }
+    return std::make_pair(s.solid_volume(), s.mass_volume());
+  };
+  std::vector<std::vector<double>> r10;
+  const auto [V10, M10] = run(10, &r10);
+  const auto [V1, M1]   = run(1, nullptr);
+  // steps 100..400 ran hot: the radii change only at steps that are multiples of 10
+  std::size_t changes = 0, off_sweep = 0;
+  for (std::size_t k = 1; k < r10.size(); ++k)
+    if (r10[k] != r10[k - 1])
+      {
+        ++changes;
+        const std::size_t step = 100 + k; // the step's count before it (what the sweep tests)
+        if (step % 10 != 0)
+          ++off_sweep;
+      }
+  EXPECT_GT(changes, 10u) << "the bonded particles grew";
+  EXPECT_EQ(off_sweep, 0u) << "a radius changed between two sweeps";
+  EXPECT_NEAR(V10 / M10, 1.0, 1e-4) << "solid volume kept with a sweep every 10 steps";
+  EXPECT_NEAR(V1 / M1, 1.0, 1e-5) << "solid volume kept with a sweep every step";
+}
