@@ -179,13 +179,15 @@ namespace hotpress::run
   }
 
   /// The slow-flow mass scaling (docs/model.md section 6.6): after loading
-  /// (heating, holding, cooling), beta = beta0 min(cap, (D_ref/D_eff)^2), so
-  /// that a bond's viscous relaxation time (~ 1/D_eff) over the inertial time
-  /// (~ sqrt(beta)) never falls below its value at the hottest point of the
-  /// run, where beta0 is validated: D_ref the larger of the largest D_eff so
-  /// far and the D_eff of the schedule's peak temperature (known before the
-  /// peak is reached); frozen (D_eff = 0), the cap; never faster than the
-  /// guard below allows. While the contact law changes (the activation
+  /// (heating, holding, cooling), beta = beta0 min(cap, limit): the limit is
+  /// the quasi-static guard's (below), which lets beta rise while the
+  /// measured kinetic/elastic ratio stays a third of the bound and cuts it
+  /// when the packing moves. With 'slow-flow diffusivity bound' beta is also
+  /// at most beta0 (D_ref/D_eff)^2, so that a bond's viscous relaxation time
+  /// (~ 1/D_eff) over the inertial time (~ sqrt(beta)) never falls below its
+  /// value at the hottest point of the run: D_ref the larger of the largest
+  /// D_eff so far and the D_eff of the schedule's peak temperature; frozen
+  /// (D_eff = 0), the cap. While the contact law changes (the activation
   /// interval, heating) beta is at most beta0 and the guard may take it down
   /// to beta0 times the activation floor. Updated with the time step.
   void ProcessRun::update_slow_flow_mass_scaling()
@@ -232,7 +234,10 @@ namespace hotpress::run
       L.slow_flow_limit = std::clamp(L.slow_flow_limit, lowest, highest);
     }
     const double D      = dem_->effective_diffusivity();
-    const double factor = std::min(L.slow_flow_limit, D > 0.0 ? std::pow(D_ref / D, 2) : cap);
+    // the guard's limit; bounded by (D_ref/D_eff)^2 only with the diffusivity criterion
+    const double factor = in.slow_flow_diffusivity_bound
+                            ? std::min(L.slow_flow_limit, D > 0.0 ? std::pow(D_ref / D, 2) : cap)
+                            : L.slow_flow_limit;
     const double beta   = in.mass_scaling * std::max(lowest, factor);
     // in steps of at least 2 % (each switch keeps the momenta)
     if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)

@@ -209,6 +209,10 @@ namespace hotpress::scene
                       "After loading, beta rises as (D_ref/D_eff)^2 where the bonds' viscous relaxation is slower\n"
                       "than at the hottest point (D_ref), at most this factor times 'mass scaling', while the\n"
                       "packing stays quasi-static (kinetic/elastic energy below 1e-2); 1: off (docs/model.md section 6.6).");
+    prm.declare_entry("slow-flow diffusivity bound", "false", Bool(),
+                      "true: the slow-flow beta is also at most beta0 (D_ref/D_eff)^2 (the criterion of 2026-12-18);\n"
+                      "false: the kinetic/elastic guard alone, so beta rises in the hold once the bonds have\n"
+                      "stopped flowing (docs/model.md section 6.6).");
     prm.declare_entry("equal-period mass scaling", "false", Bool(),
                       "On top of beta, particles smaller than the specimen's median radius r_m get their masses\n"
                       "scaled by (r_m/r)^2, so that their contact periods are about those of the median particle\n"
@@ -269,6 +273,7 @@ namespace hotpress::scene
     i.mass_scaling            = pt.number("mass scaling");
     i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);
     i.slow_flow_mass_scaling_cap = pt.number("slow-flow mass scaling cap");
+    i.slow_flow_diffusivity_bound = pt.flag("slow-flow diffusivity bound");
     i.activation_mass_scaling_floor = pt.number("activation mass scaling floor");
     i.equal_period_mass_scaling     = pt.flag("equal-period mass scaling");
     i.safety_factor           = pt.number("safety factor");

@@ -69,6 +69,12 @@ namespace hotpress::dem
     /// value at the hottest point, while the packing stays quasi-static; at
     /// most this factor times mass_scaling (1: off).
     double   slow_flow_mass_scaling_cap = 100.0;
+    /// Whether beta is also bounded by (D_ref / D_eff)^2 (the build of
+    /// 2026-12-18): off, the kinetic/elastic guard alone decides where the
+    /// packing is quasi-static enough for heavier particles, which lets beta
+    /// rise in the hold once the bonds have stopped flowing (docs/model.md
+    /// section 6.6).
+    bool     slow_flow_diffusivity_bound = false;
     /// The smallest beta/mass_scaling the same guard may set while the contact
     /// law changes (the activation interval while heating), where the bonds'
     /// first flow would otherwise carry kinetic energy above the quasi-static
