@@ -97,6 +97,18 @@ namespace
     return balls;
   }
 
+  /// n spheres of radius 1.2..2.4 um at random in a box of width w (centred
+  /// on the axis) and height h above z = 0 (a loose cloud for a die).
+  std::vector<Ball> random_cloud(const int n, const std::uint64_t seed, const double w, const double h)
+  {
+    Random            rng(seed);
+    std::vector<Ball> balls;
+    for (int k = 0; k < n; ++k)
+      balls.push_back({w * (rng.uniform() - 0.5), w * (rng.uniform() - 0.5), h * rng.uniform(),
+                       1.2e-6 + 1.2e-6 * rng.uniform()});
+    return balls;
+  }
+
 } // namespace
 
 TEST(DemSystem, StaticPairForceIsHertzAndOpposite)
@@ -284,11 +296,7 @@ TEST(DemSystem, ObliqueWallImpactGainsNoEnergy)
 
 TEST(DemSystem, ResultsDoNotDependOnTheThreadCount)
 {
-  Random            rng(5);
-  std::vector<Ball> balls;
-  for (int k = 0; k < 320; ++k)
-    balls.push_back({20e-6 * (rng.uniform() - 0.5), 20e-6 * (rng.uniform() - 0.5), 30e-6 * rng.uniform(),
-                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  const std::vector<Ball> balls = random_cloud(320, 5, 20e-6, 30e-6);
   std::vector<double> z1, z2;
   for (int threads : {1, 2})
     {
@@ -312,11 +320,7 @@ TEST(DemSystem, RestoredStateContinuesBitwiseLikeTheOriginal)
 {
   // the basis of the iterated coupling's trial and commit: save, run, restore,
   // run again -> the same trajectory, bit for bit (also with sintering on)
-  Random            rng(7);
-  std::vector<Ball> balls;
-  for (int k = 0; k < 200; ++k)
-    balls.push_back({18e-6 * (rng.uniform() - 0.5), 18e-6 * (rng.uniform() - 0.5), 25e-6 * rng.uniform(),
-                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
   DemParameters p;
   p.integration.threads = 1;
   DemSystem s(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
@@ -468,11 +472,7 @@ TEST(DemSystem, TimeStepFloorAppliesToALooseCloudNotToAPacking)
 // balance of a sweep every step.
 TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
 {
-  Random            rng(11);
-  std::vector<Ball> balls;
-  for (int k = 0; k < 120; ++k)
-    balls.push_back({14e-6 * (rng.uniform() - 0.5), 14e-6 * (rng.uniform() - 0.5), 16e-6 * rng.uniform(),
-                     1.2e-6 + 1.2e-6 * rng.uniform()});
+  const std::vector<Ball> balls = random_cloud(120, 11, 14e-6, 16e-6);
   const material::PowderMaterial m;
   auto run = [&](const unsigned interval, std::vector<std::vector<double>> *radii) {
     DemParameters p                            = DemParameters{};
