@@ -206,9 +206,9 @@ namespace hotpress::scene
                       "'mass scaling': keeps the loading quasi-static (kinetic/elastic energy below 1e-2);\n"
                       "the run switches to 'mass scaling' when heating starts, momenta kept (docs/model.md section 6).");
     prm.declare_entry("slow-flow mass scaling cap", "100", P::in_range(1, 1e6, ""),
-                      "After loading, beta rises as (D_ref/D_eff)^2 where the bonds' viscous relaxation is slower\n"
-                      "than at the hottest point (D_ref), at most this factor times 'mass scaling', while the\n"
-                      "packing stays quasi-static (kinetic/elastic energy below 1e-2); 1: off (docs/model.md section 6.6).");
+                      "After loading, beta rises while the packing stays quasi-static (kinetic/elastic energy below\n"
+                      "1e-2; with 'slow-flow diffusivity bound' also at most as (D_ref/D_eff)^2), at most this factor\n"
+                      "times 'mass scaling'; 1: off (docs/model.md section 6.6).");
     prm.declare_entry("slow-flow diffusivity bound", "false", Bool(),
                       "true: the slow-flow beta is also at most beta0 (D_ref/D_eff)^2 (the criterion of 2026-12-18);\n"
                       "false: the kinetic/elastic guard alone, so beta rises in the hold once the bonds have\n"

@@ -16,9 +16,10 @@ namespace hotpress::dem
   /// K = 0x553ef1a9fbe76c00: 3.4 % error at most), four Newton steps
   /// y <- y (4/3 - (x/3) y^3) (quadratic: 3.4e-2 -> 3.5e-3 -> 3.7e-5 ->
   /// 4e-9 -> 1e-16), then cbrt(x) = x y^2: relative error <= 1e-15 over
-  /// 1e-300..1e300 (tests/dem/contact/test_fast_math.cc), and with the other
-  /// divisions of the Maxwell update turned into products, 10 % less time
-  /// per step on the bonded packing (README.md, Speed).
+  /// 1e-300..1e300 (tests/dem/contact/test_fast_math.cc). With the other
+  /// divisions of the Maxwell update turned into products (and the
+  /// time-step floor change of the same day) the bonded bench went from 221
+  /// to 199 ns per particle-step (README.md, Speed).
   inline double cbrt_fast(const double x)
   {
     if (!(x > 0.0))

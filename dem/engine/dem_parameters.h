@@ -63,11 +63,9 @@ namespace hotpress::dem
     /// when heating starts (docs/model.md section 6).
     double   loading_mass_scaling = 1.0e15;
     /// Slow-flow mass scaling (docs/model.md section 6.6): after loading, beta
-    /// rises as (D_ref / D_eff)^2, D_ref the larger of the run's largest and
-    /// the schedule peak's effective diffusivity, so the ratio of a bond's
-    /// viscous relaxation time to the inertial time never falls below its
-    /// value at the hottest point, while the packing stays quasi-static; at
-    /// most this factor times mass_scaling (1: off).
+    /// rises while the measured kinetic/elastic ratio shows the packing
+    /// quasi-static (and, with slow_flow_diffusivity_bound, at most as
+    /// (D_ref / D_eff)^2); at most this factor times mass_scaling (1: off).
     double   slow_flow_mass_scaling_cap = 100.0;
     /// Whether beta is also bounded by (D_ref / D_eff)^2 (the build of
     /// 2026-12-18): off, the kinetic/elastic guard alone decides where the

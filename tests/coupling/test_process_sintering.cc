@@ -118,23 +118,25 @@ TEST(Process, SlowFlowGuardLetsBetaRiseInTheHoldOnceThePackingRests)
   // bounds the slow-flow beta, so it rises in the hold once the bonds stop
   // flowing; with the diffusivity bound (the criterion of 2026-12-18) beta
   // stays beta0 where D_eff = D_ref. The density at 120 min is the same
-  // within the 2e-3 a speed option may cost there, and the guard keeps the
-  // packing quasi-static.
+  // within the 2e-3 a speed option may cost there.
   const std::vector<std::string> stop = {"Run/stop time [min]=120"};
   std::vector<std::string>       bound = stop;
   bound.push_back("Time integration/slow-flow diffusivity bound=true");
   const History h   = run_case("slow_flow_hold", stop);
   const History ref = run_case("slow_flow_hold_bounded", bound);
-  const auto    beta = h.table.numeric_column("mass_scaling"), beta_ref = ref.table.numeric_column("mass_scaling");
-  const auto    ke   = h.table.numeric_column("kinetic_elastic_ratio");
-  const double  beta0 = 1e17;
-  double        hold_max = 0.0, hold_max_ref = 0.0, ke_hold = 0.0;
-  for (std::size_t k = 0; k < h.t.size(); ++k)
-    if (h.stage[k] == "holding")
-      hold_max = std::max(hold_max, beta[k] / beta0), ke_hold = std::max(ke_hold, ke[k]);
-  for (std::size_t k = 0; k < ref.t.size(); ++k)
-    if (ref.stage[k] == "holding")
-      hold_max_ref = std::max(hold_max_ref, beta_ref[k] / beta0);
+  // the largest value of a column over the rows of the hold
+  const auto hold_max_of = [](const History &r, const char *column) {
+    const auto v = r.table.numeric_column(column);
+    double     m = 0.0;
+    for (std::size_t k = 0; k < r.t.size(); ++k)
+      if (r.stage[k] == "holding")
+        m = std::max(m, v[k]);
+    return m;
+  };
+  const double beta0        = 1e17;
+  const double hold_max     = hold_max_of(h, "mass_scaling") / beta0;
+  const double hold_max_ref = hold_max_of(ref, "mass_scaling") / beta0;
+  const double ke_hold      = hold_max_of(h, "kinetic_elastic_ratio");
   const auto steps = h.table.numeric_column("steps"), steps_ref = ref.table.numeric_column("steps");
   std::printf("[process] slow-flow guard in the hold: beta/beta0 up to %.1f (diffusivity bound: %.2f), "
               "kinetic/elastic <= %.1e, %.0f steps against %.0f, density at 120 min %.4f against %.4f\n",
