@@ -12,6 +12,7 @@ add_library(hotpress_dem
   engine/walls.cc
   engine/dem_system.cc
   engine/pair_forces.cc
+  engine/pair_kernel.cc
   engine/wall_forces.cc
   engine/integration.cc
   engine/time_step.cc
@@ -31,3 +32,10 @@ target_compile_options(hotpress_dem PRIVATE ${HOTPRESS_WARNINGS} ${HOTPRESS_FAST
 # z += v dt of the punch faces rounds the product and the sum separately, as
 # the callers did before the engine moved the faces (engine/walls.cc).
 set_source_files_properties(engine/walls.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The contact kernel runs on vector registers: no errno or trap semantics to
+# keep its square roots and selects scalar, and no FMA contraction, so that
+# its vector body and scalar remainder round alike (results independent of
+# the thread count; engine/pair_kernel.cc). The compiler's report of the
+# loops it vectorised goes to pair_kernel.vec.txt in the build directory.
+set_source_files_properties(engine/pair_kernel.cc PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/pair_kernel.vec.txt")

@@ -44,7 +44,8 @@ namespace hotpress::run
   // 2: the redesigned run state; DemSystem::State lost modulus_scale.
   // 3: particle radius growth (mass conservation), MaxwellState::neck_law,
   //    smooth activation and growth in the DEM state.
-  constexpr std::uint32_t checkpoint_format_version = 4;
+  // 5: the Maxwell history as arrays (dem::MaxwellStore).
+  constexpr std::uint32_t checkpoint_format_version = 5;
 
   class CheckpointWriter
   {

@@ -103,7 +103,7 @@ namespace hotpress::run
           c.push_back({"neck_radius_m", [](const Source &s) {
                          const auto &C = s.dem->pairs();
                          return num(C.size() && !C.maxwell.empty() && (C.flags[0] & dem::PairContacts::bonded)
-                                      ? C.maxwell[0].neck * s.dem->radius_scale() : 0.0);
+                                      ? C.maxwell.neck[0] * s.dem->radius_scale() : 0.0);
                        }});
         }
       if (content.coupled)

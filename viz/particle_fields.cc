@@ -35,13 +35,13 @@ namespace hotpress::viz
             const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
             const double delta = P.r[i] + P.r[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
             const double d_kv =
-              broken ? dem::MaxwellSintering::broken_bond_overlap(C.maxwell[k], delta, s) : delta;
+              broken ? dem::MaxwellSintering::broken_bond_overlap(C.maxwell.get(k), delta, s) : delta;
             if (!(d_kv > 0.0))
               continue;
           }
         // rbar = 2 r_i r_j/(r_i + r_j) = 2 R*; neck and R* both stored at T0
         const double rbar_ref = 2.0 * C.sqrt_R0[k] * C.sqrt_R0[k];
-        const double a_ref    = bonded ? C.maxwell[k].neck : 0.0;
+        const double a_ref    = bonded ? C.maxwell.neck[k] : 0.0;
         net.i.push_back(i);
         net.j.push_back(j);
         net.normal_force.push_back(has_forces ? C.fn[k] : 0.0);

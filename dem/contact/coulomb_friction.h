@@ -16,6 +16,7 @@
 // reset s = -(F_t + c_t v_t)/k_t so the spring holds exactly the capped force.
 // Conventions: see hertz_normal.h; F_t acts on particle i.
 
+#include "dem/contact/fast_math.h"
 #include "dem/contact/vec3d.h"
 
 #include <cmath>
@@ -48,9 +49,16 @@ namespace hotpress::dem
     /// One update. n: unit normal; vt: tangential relative velocity of i
     /// w.r.t. j at the contact point; Fn >= 0; k_t > 0. Updates the spring s
     /// in place and returns the tangential force on i. @p sliding reports
-    /// whether the cap was active.
-    Vec3d update(Vec3d &s, const Vec3d &n, const Vec3d &vt, const double dt, const double k_t,
-                 const double m_star, const double Fn, bool &sliding) const
+    /// whether the cap was active. Lanes = true: the return mapping is
+    /// computed for every contact and selected, not branched to (the
+    /// contact kernel, dem/engine/pair_kernel.cc, runs it on vector lanes);
+    /// the same bits, at the cost of a square root and three divisions
+    /// for the contacts that stick (9 % on the cold bench, so the scalar
+    /// loop branches).
+    template <bool Lanes = false>
+    HOTPRESS_LANE Vec3d update(Vec3d &s, const Vec3d &n, const Vec3d &vt, const double dt,
+                               const double k_t, const double m_star, const double Fn,
+                               bool &sliding) const
     {
       // rotate the spring into the current tangent plane, keeping its length; s += v_t dt
       const Vec3d p = rotate_into_tangent_plane(s, n);
@@ -61,12 +69,15 @@ namespace hotpress::dem
       const double F2  = F.x * F.x + F.y * F.y + F.z * F.z;
       const double cap = mu_ * Fn;
       sliding          = F2 > cap * cap;
-      if (sliding)
+      if (Lanes || sliding)
         {
           // return mapping onto the Coulomb cone
           const double scale = F2 > 0.0 ? cap / std::sqrt(F2) : 0.0;
-          F                  = {F.x * scale, F.y * scale, F.z * scale};
-          s = {-(F.x + c_t * vt.x) / k_t, -(F.y + c_t * vt.y) / k_t, -(F.z + c_t * vt.z) / k_t};
+          const Vec3d  Fc    = {F.x * scale, F.y * scale, F.z * scale};
+          const Vec3d  sc    = {-(Fc.x + c_t * vt.x) / k_t, -(Fc.y + c_t * vt.y) / k_t,
+                                -(Fc.z + c_t * vt.z) / k_t};
+          F.x = sliding ? Fc.x : F.x, F.y = sliding ? Fc.y : F.y, F.z = sliding ? Fc.z : F.z;
+          s.x = sliding ? sc.x : s.x, s.y = sliding ? sc.y : s.y, s.z = sliding ? sc.z : s.z;
         }
       return F;
     }

@@ -171,10 +171,10 @@ namespace hotpress::dem
     static double relax(const double F0, const double eta, const double k,
                         const double delta_dot, const double dt)
     {
-      if (!(eta < INFINITY))
-        return F0 + k * delta_dot * dt; // no diffusion: the spring alone
       const double f = flowed(eta, k, dt); // 1 - e
-      return F0 * (1.0 - f) + eta * delta_dot * f;
+      // (both computed, one selected: the contact kernel runs this on vector lanes)
+      return eta < INFINITY ? F0 * (1.0 - f) + eta * delta_dot * f
+                            : F0 + k * delta_dot * dt; // no diffusion: the spring alone
     }
     /// The same element in the tangent plane (the optional tangential
     /// viscous resistance of a bond): the force opposes the tangential
@@ -198,7 +198,7 @@ namespace hotpress::dem
     static double flowed(const double eta, const double k, const double dt)
     {
       const double h = eta > 0.0 ? k * dt / eta : INFINITY; // dt / tau
-      return -std::expm1(-h);
+      return one_minus_exp_neg(h);
     }
 
     struct Result
@@ -222,79 +222,101 @@ namespace hotpress::dem
                 const double m_star, const double D_eff, const bool flowing,
                 const double scale = 1.0, const double weight = 1.0) const
     {
+      double     capped = st.capped ? 1.0 : 0.0;
+      const auto r = step_fields(st.delta_v, st.delta_e, st.neck, st.delta_max, st.neck_law, capped,
+                                 delta, delta_dot, dt, E_star, sqrt_R, rbar, bound, m_star, D_eff,
+                                 flowing, scale, weight);
+      st.capped = capped != 0.0;
+      return r;
+    }
+    /// step() on the fields of a MaxwellState, as stored (geometric lengths at
+    /// T0): the form the contact kernel (dem/engine/pair_kernel.cc) calls with
+    /// the fields of a contact in scalars, which the compiler keeps in vector
+    /// registers (a MaxwellState record it would keep in memory). @p capped is
+    /// 1 or 0 (MaxwellStore::capped): GCC 12 vectorises selects of doubles,
+    /// not of bools.
+    HOTPRESS_LANE Result step_fields(double &delta_v, double &delta_e, double &neck, double &delta_max,
+                       double &neck_law, double &capped, const double delta, const double delta_dot,
+                       const double dt, const double E_star, const double sqrt_R, const double rbar,
+                       const double bound, const double m_star, const double D_eff,
+                       const bool flowing, const double scale = 1.0, const double weight = 1.0) const
+    {
       // the state in current lengths
-      MaxwellState s = st;
-      s.delta_v *= scale, s.neck *= scale, s.delta_max *= scale, s.neck_law *= scale;
-      const Result r = step_current(s, delta, delta_dot, dt, E_star, sqrt_R, rbar, bound, m_star,
-                                    D_eff, flowing, weight);
+      double dv = delta_v * scale, nk = neck * scale, dm = delta_max * scale, nl = neck_law * scale;
+      const Result r = step_current(dv, delta_e, nk, dm, nl, capped, delta, delta_dot, dt, E_star,
+                                    sqrt_R, rbar, bound, m_star, D_eff, flowing, weight);
       const double inv = 1.0 / scale;
-      st = s;
-      st.delta_v *= inv, st.neck *= inv, st.delta_max *= inv, st.neck_law *= inv;
+      delta_v = dv * inv, neck = nk * inv, delta_max = dm * inv, neck_law = nl * inv;
       return r;
     }
 
     /// The tensile spring force at which the bond breaks, if it can now (frozen).
     bool breaks(const MaxwellState &st, const Result &r, const bool flowing, const double scale) const
     {
-      const bool frozen = !flowing || st.capped;
-      const double a    = st.neck * scale;
-      return frozen && -(r.spring_force + r.damping_force) > bond_capacity(a);
+      return breaks(st.neck, st.capped ? 1.0 : 0.0, r, flowing, scale);
+    }
+    /// The same from the fields: the neck (at T0) and whether it is capped (1 or 0).
+    bool breaks(const double neck, const double capped, const Result &r, const bool flowing,
+                const double scale) const
+    {
+      // frozen (1) or flowing (0) as a factor of the tension, which a flowing
+      // bond never exceeds the capacity (>= 0) with: the same test as a
+      // condition, which GCC 12 folds into bool selects it cannot vectorise
+      const double frozen = flowing ? capped : 1.0;
+      const double a      = neck * scale;
+      return frozen * -(r.spring_force + r.damping_force) > bond_capacity(a);
     }
 
   private:
-    Result step_current(MaxwellState &s, const double delta, const double delta_dot, const double dt,
-                        const double E_star, const double sqrt_R, const double rbar,
+    // Branch-free: the flowing and the frozen update are both computed and one
+    // is selected per contact, so that the contact kernel (dem/engine/pair_kernel.cc)
+    // runs this on whole vector registers; the scalar path calls the same code.
+    HOTPRESS_LANE Result step_current(double &delta_v, double &delta_e, double &neck, double &delta_max,
+                        double &neck_law, double &capped, const double delta, const double delta_dot,
+                        const double dt, const double E_star, const double sqrt_R, const double rbar,
                         const double bound, const double m_star, const double D_eff,
                         const bool flowing, const double weight) const
     {
+      // (the conditions combined with & and |, not && and ||: plain lane masks)
+      const bool   flow  = flowing & (capped == 0.0);
+      const double neck0 = std::min(neck_law, bound);
+      // flowing: the element over the step, at the tangent stiffness of the
+      // step's midpoint elastic overlap
+      const double delta_prev = delta_e + delta_v;
+      const double d_delta    = delta - delta_prev;
+      const double inv_dt     = 1.0 / dt; // hoisted by the force loop
+      const double rate       = d_delta * inv_dt;
+      const double k_flow     = spring_stiffness(E_star, sqrt_R, delta_e + 0.5 * d_delta);
+      const double F0         = spring_force(E_star, sqrt_R, delta_e);
+      const double eta        = viscosity(neck0, D_eff);
+      const double F1         = relax(F0, eta, k_flow, rate, dt);
+      const double de1        = spring_overlap(E_star, sqrt_R, F1);
+      // frozen flow: elastic about the viscous offset
+      const double de_frozen = delta - delta_v;
+      const double F_frozen  = spring_force(E_star, sqrt_R, de_frozen);
+      const double k_frozen  = spring_stiffness(E_star, sqrt_R, de_frozen);
+      // neck growth while flowing, from the largest overlap reached:
+      // a^2 += 2 rbar d(delta_max), up to rbar sin(Psi/2), where sintering of
+      // this contact ends (the equilibrium neck)
+      const bool   grows = flow & (delta > delta_max);
+      const double a2    = neck_law * neck_law + 2.0 * rbar * (delta - delta_max);
+      const double a_end = max_neck(rbar);
+      const bool   caps  = grows & (a2 >= a_end * a_end);
+      const double law   = caps ? a_end : grows ? std::sqrt(std::max(a2, 0.0)) : neck_law;
+
       Result r;
-      s.neck = std::min(s.neck_law, bound);
-      if (flowing && !s.capped)
-        {
-          const double delta_prev = s.delta_e + s.delta_v;
-          const double d_delta    = delta - delta_prev;
-          const double inv_dt     = 1.0 / dt; // hoisted by the force loop
-          const double rate       = d_delta * inv_dt;
-          // tangent stiffness at the step's midpoint elastic overlap
-          const double k   = spring_stiffness(E_star, sqrt_R, s.delta_e + 0.5 * d_delta);
-          const double F0  = spring_force(E_star, sqrt_R, s.delta_e);
-          const double eta = viscosity(s.neck, D_eff);
-          const double F1  = relax(F0, eta, k, rate, dt);
-          const double de1 = spring_overlap(E_star, sqrt_R, F1);
-          const double elastic_rate = (de1 - s.delta_e) * inv_dt;
-          s.delta_e = de1;
-          s.delta_v = delta - de1;
-          // neck growth from the largest overlap reached: a^2 += 2 rbar d(delta_max)
-          if (delta > s.delta_max)
-            {
-              const double a2    = s.neck_law * s.neck_law + 2.0 * rbar * (delta - s.delta_max);
-              const double a_end = max_neck(rbar);
-              s.delta_max        = delta;
-              if (a2 >= a_end * a_end)
-                {
-                  s.neck_law = a_end;
-                  s.capped   = true; // equilibrium neck: sintering of this contact ends
-                }
-              else
-                s.neck_law = std::sqrt(a2);
-              s.neck = std::min(s.neck_law, bound);
-            }
-          r.spring_force  = F1;
-          r.stiffness     = k;
-          r.damping_force = damping_.force(m_star, k, elastic_rate); // c_n d(delta_e)/dt
-          r.driving_force = weight * driving_force(rbar, s.neck);
-          r.normal_force  = F1 + r.damping_force - r.driving_force;
-        }
-      else
-        {
-          // frozen flow: elastic about the viscous offset
-          s.delta_e       = delta - s.delta_v;
-          r.spring_force  = spring_force(E_star, sqrt_R, s.delta_e);
-          r.stiffness     = spring_stiffness(E_star, sqrt_R, s.delta_e);
-          r.damping_force = damping_.force(m_star, r.stiffness, delta_dot); // c_n d(delta)/dt
-          r.driving_force = weight * driving_force(rbar, s.neck);
-          r.normal_force  = r.spring_force + r.damping_force - r.driving_force;
-        }
+      r.spring_force           = flow ? F1 : F_frozen;
+      r.stiffness              = flow ? k_flow : k_frozen;
+      const double damped_rate = flow ? (de1 - delta_e) * inv_dt : delta_dot; // c_n d(delta_e)/dt; frozen: d(delta)/dt
+      delta_e                  = flow ? de1 : de_frozen;
+      delta_v                  = flow ? delta - de1 : delta_v;
+      delta_max                = grows ? delta : delta_max;
+      neck_law                 = law;
+      capped                   = caps ? 1.0 : capped;
+      neck                     = grows ? std::min(law, bound) : neck0;
+      r.damping_force          = damping_.force(m_star, r.stiffness, damped_rate);
+      r.driving_force          = weight * driving_force(rbar, neck);
+      r.normal_force           = r.spring_force + r.damping_force - r.driving_force;
       return r;
     }
 

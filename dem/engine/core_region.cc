@@ -78,7 +78,7 @@ namespace hotpress::dem
 
     bool inside(const CoreRegion &c, const double x, const double y, const double z)
     {
-      return z >= c.z_min && z <= c.z_max && x * x + y * y <= c.radius * c.radius;
+      return (z >= c.z_min) & (z <= c.z_max) & (x * x + y * y <= c.radius * c.radius);
     }
 
     /// Volume of the cap {|p - s| <= r, (p - s).e >= l} inside the core, by a
@@ -131,15 +131,18 @@ namespace hotpress::dem
               const double q  = 0.5 * (1.0 + gu.x[b]);
               const double wq = 0.5 * gu.w[b];
               const double rr = std::sqrt(rho2 * q);
+              // the points of the ring inside the core, counted (a loop the
+              // compiler vectorises), then weighted
+              int hits = 0;
               for (int c = 0; c < n_theta; ++c)
                 {
                   const double cu = rr * angles.c[c], cv = rr * angles.s[c];
                   const double px = s[0] + e[0] * t + u[0] * cu + v[0] * cv;
                   const double py = s[1] + e[1] * t + u[1] * cu + v[1] * cv;
                   const double pz = s[2] + e[2] * t + u[2] * cu + v[2] * cv;
-                  if (inside(core, px, py, pz))
-                    sum += wt * wq / n_theta;
+                  hits += inside(core, px, py, pz) ? 1 : 0;
                 }
+              sum += wt * wq / n_theta * hits;
             }
         }
       return sum;

@@ -234,8 +234,15 @@ namespace hotpress::dem
     // particle gathers its contacts afterwards. Both sum a particle's
     // contacts in increasing contact order and then the walls, so the two
     // paths give bitwise the same forces.
-    const bool scatter = threads_ == 1;
+    // With the contact kernel (pair_kernel.cc) the bonds are computed in a
+    // vectorised pass first and the general loop takes the rest (the
+    // contacts that are not bonds, bonds breaking now); both store
+    // per-contact forces, gathered in the same fixed order.
     const bool sinter  = maxwell_ && !pairs_.maxwell.empty();
+    kernel_pass_       = pair_kernel_applies(sinter);
+    const bool scatter = threads_ == 1 && !kernel_pass_;
+    if (kernel_pass_)
+      compute_pair_kernel(dt);
     if (scatter)
       {
         ParticleStore &Pp = particles_;

@@ -26,6 +26,7 @@
 #include "dem/contact/kelvin_voigt.h"
 #include "dem/contact/maxwell_sintering.h"
 #include "dem/engine/dem_parameters.h"
+#include "dem/engine/maxwell_store.h"
 #include "dem/engine/particles.h"
 #include "dem/specimen/specimen.h"
 #include "dem/engine/walls.h"
@@ -56,7 +57,7 @@ namespace hotpress::dem
     // history
     std::vector<double>        sx, sy, sz; ///< tangential spring [m] (KV) / tangential force [N] (bonded)
     std::vector<std::uint8_t>  flags;
-    std::vector<MaxwellState>  maxwell;    ///< allocated only when sintering can occur
+    MaxwellStore               maxwell;    ///< allocated only when sintering can occur
     // results of the last step (the per-contact forces only with several threads)
     std::vector<double> fx, fy, fz; ///< force on i [N]
     std::vector<double> cx, cy, cz; ///< n x F_t [N]; torque on i = l_i c, on j = l_j c
@@ -215,6 +216,13 @@ namespace hotpress::dem
     bool needs_rebuild() const;
     template <bool Sintering, bool Scatter>
     void compute_pair_forces(double dt);
+    /// Whether the contact kernel (pair_kernel.cc) takes the bonds (in the
+    /// sintering state, without a tangential viscosity of the bonds).
+    bool pair_kernel_applies(bool sintering) const;
+    /// The contact kernel: every bond that holds this step, into the
+    /// per-contact buffers; marks them in kernel_done_ for
+    /// compute_pair_forces, which takes the rest, to skip.
+    void compute_pair_kernel(double dt);
     void compute_wall_forces(double dt);
     void add_wall_forces();
     void sum_wall_reactions();
@@ -269,6 +277,10 @@ namespace hotpress::dem
     double gravity_          = 0.0;
     double time_             = 0.0;
     int    threads_          = 1;
+    // the contacts the contact kernel computed this step (scratch, not state)
+    std::vector<std::uint8_t> kernel_done_;
+    std::vector<double>       kernel_spring_force_;
+    bool                      kernel_pass_ = false;
     // scratch of conserve_mass() (not state)
     std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
     std::vector<std::uint8_t> exhausted_;

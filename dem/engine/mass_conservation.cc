@@ -82,8 +82,8 @@ namespace hotpress::dem
       {
         const std::uint32_t i = C.i[k], j = C.j[k];
         const double        ri = P.r[i], rj = P.r[j];
-        const double        dv = (C.flags[k] & lost_volume) && C.maxwell[k].delta_v > 0.0
-                                   ? ri + rj - C.maxwell[k].delta_v * s
+        const double        dv = (C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0
+                                   ? ri + rj - C.maxwell.delta_v[k] * s
                                    : 0.0;
         if (!(dv > 0.0))
           {
@@ -151,15 +151,14 @@ namespace hotpress::dem
           {
             if (C.flags[k] & lost_volume)
               {
-                MaxwellState &st = C.maxwell[k];
-                st.delta_v += g * inv_s;
-                st.delta_max += g * inv_s;
+                C.maxwell.delta_v[k] += g * inv_s;
+                C.maxwell.delta_max[k] += g * inv_s;
               }
             C.sqrt_R0[k] = P.sqrt_reference_reduced_radius(i, j);
           }
         if (any_exhausted && (exhausted_[i] || exhausted_[j]) &&
-            (C.flags[k] & PairContacts::bonded) && !C.maxwell[k].capped)
-          C.maxwell[k].capped = true; // no free surface left: sintering of this bond ends
+            (C.flags[k] & PairContacts::bonded) && C.maxwell.capped[k] == 0.0)
+          C.maxwell.capped[k] = 1.0; // no free surface left: sintering of this bond ends
       }
     for (std::size_t p = 0; p < n; ++p)
       counters_.surfaces_exhausted += exhausted_[p];
@@ -176,10 +175,10 @@ namespace hotpress::dem
     if (C.maxwell.empty())
       return V;
     for (std::size_t k = 0; k < C.size(); ++k)
-      if ((C.flags[k] & lost_volume) && C.maxwell[k].delta_v > 0.0)
+      if ((C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0)
         {
           const double ri = P.r[C.i[k]], rj = P.r[C.j[k]];
-          V -= lens(ri, rj, ri + rj - C.maxwell[k].delta_v * radius_scale_).volume();
+          V -= lens(ri, rj, ri + rj - C.maxwell.delta_v[k] * radius_scale_).volume();
         }
     return V;
   }

@@ -94,7 +94,7 @@ namespace hotpress::dem
         const double R_star = C.sqrt_R0[k] * C.sqrt_R0[k] * s;
         if (bonded)
           {
-            const MaxwellState &st = C.maxwell[k];
+            const MaxwellState st = C.maxwell.get(k);
             ++m.contacts, ++m.bonded;
             if (st.capped)
               ++m.capped;
@@ -107,7 +107,7 @@ namespace hotpress::dem
           {
             const bool   broken = (C.flags[k] & PairContacts::broken) && !C.maxwell.empty();
             const double d_kv =
-              broken ? MaxwellSintering::broken_bond_overlap(C.maxwell[k], delta, s) : delta;
+              broken ? MaxwellSintering::broken_bond_overlap(C.maxwell.get(k), delta, s) : delta;
             if (d_kv > 0.0)
               {
                 ++m.contacts;

@@ -69,32 +69,37 @@ namespace hotpress::dem
           items[fill[cell_of[p]]++] = std::uint32_t(p);
       }
 
-      std::vector<std::uint64_t> keys;
-      keys.reserve(8 * n);
+      // Candidates are written without a branch and kept by advancing the
+      // count (the ownership and distance tests are unpredictable: as
+      // branches they were most of the search's time).
+      std::vector<std::uint64_t> keys(std::max<std::size_t>(16 * n, 1024));
+      std::size_t                count = 0;
       for (std::size_t a = 0; a < n; ++a)
         {
-          const double ra = P.r[a];
+          const double ra = P.r[a], xa = P.x[a], ya = P.y[a], za = P.z[a];
           const int    m  = int(std::ceil((2.0 * ra + skin) / h));
           for (int kz = std::max(0, cz[a] - m); kz <= std::min(nz - 1, cz[a] + m); ++kz)
             for (int ky = std::max(0, cy[a] - m); ky <= std::min(ny - 1, cy[a] + m); ++ky)
               for (int kx = std::max(0, cx[a] - m); kx <= std::min(nx - 1, cx[a] + m); ++kx)
                 {
                   const std::size_t c = cell_index(kx, ky, kz);
-                  for (std::uint32_t e = start[c]; e < start[c + 1]; ++e)
+                  const std::uint32_t e0 = start[c], e1 = start[c + 1];
+                  if (count + (e1 - e0) > keys.size())
+                    keys.resize(2 * keys.size() + (e1 - e0));
+                  for (std::uint32_t e = e0; e < e1; ++e)
                     {
-                      const std::uint32_t b = items[e];
+                      const std::uint32_t b  = items[e];
                       const double        rb = P.r[b];
                       // the pair belongs to its larger particle (ties: lower index)
-                      if (b == a || rb > ra || (rb == ra && b < a))
-                        continue;
-                      const double dx = P.x[b] - P.x[a], dy = P.y[b] - P.y[a],
-                                   dz = P.z[b] - P.z[a];
+                      const bool   owned = (rb < ra) | ((rb == ra) & (b > a));
+                      const double dx = P.x[b] - xa, dy = P.y[b] - ya, dz = P.z[b] - za;
                       const double cut = ra + rb + skin;
-                      if (dx * dx + dy * dy + dz * dz < cut * cut)
-                        keys.push_back(pair_key(std::uint32_t(a), b));
+                      keys[count] = pair_key(std::uint32_t(a), b);
+                      count += owned & (dx * dx + dy * dy + dz * dz < cut * cut);
                     }
                 }
         }
+      keys.resize(count);
       std::sort(keys.begin(), keys.end());
       return keys;
     }
@@ -118,7 +123,7 @@ namespace hotpress::dem
     P.i.resize(m), P.j.resize(m), P.sqrt_R0.resize(m), P.m_star.resize(m);
     P.sx.assign(m, 0.0), P.sy.assign(m, 0.0), P.sz.assign(m, 0.0), P.flags.assign(m, 0);
     if (sintering_state)
-      P.maxwell.assign(m, MaxwellState{});
+      P.maxwell.assign(m);
     for (auto *v : {&P.fx, &P.fy, &P.fz, &P.cx, &P.cy, &P.cz, &P.li, &P.lj, &P.fn})
       v->assign(m, 0.0);
     std::size_t o = 0;
@@ -141,7 +146,7 @@ namespace hotpress::dem
             P.sx[k] = old.sx[o], P.sy[k] = old.sy[o], P.sz[k] = old.sz[o];
             P.flags[k] = old.flags[o];
             if (sintering_state && !old.maxwell.empty())
-              P.maxwell[k] = old.maxwell[o];
+              P.maxwell.set(k, old.maxwell.get(o));
             P.fx[k] = old.fx[o], P.fy[k] = old.fy[o], P.fz[k] = old.fz[o], P.fn[k] = old.fn[o];
             ++o;
           }

@@ -37,10 +37,14 @@ namespace hotpress::dem
     const KelvinVoigt       law     = pair_law_;
     const MaxwellSintering *maxwell = maxwell_.get();
     std::uint64_t formed = 0, broken_count = 0;
+    // the contacts the contact kernel already computed this step (pair_kernel.cc)
+    const std::uint8_t *__restrict done = kernel_pass_ ? kernel_done_.data() : nullptr;
 
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : formed, broken_count) if (!Scatter)
     for (std::size_t k = 0; k < n_pairs; ++k)
       {
+        if (done && done[k])
+          continue;
         const std::uint32_t  i = P.i[k], j = P.j[k];
         const PairSeparation sep = pair_separation({X[i], Y[i], Z[i]}, R[i], {X[j], Y[j], Z[j]}, R[j]);
         std::uint8_t flags = P.flags[k];
@@ -53,7 +57,7 @@ namespace hotpress::dem
                 P.flags[k] = 0;
                 P.sx[k] = P.sy[k] = P.sz[k] = 0.0;
                 if constexpr (Sintering)
-                  P.maxwell[k] = MaxwellState{};
+                  P.maxwell.set(k, MaxwellState{});
               }
             if constexpr (!Scatter)
               {
@@ -79,14 +83,14 @@ namespace hotpress::dem
         if constexpr (Sintering)
           {
             if (broken)
-              delta_kv = MaxwellSintering::broken_bond_overlap(P.maxwell[k], delta, s);
+              delta_kv = MaxwellSintering::broken_bond_overlap(P.maxwell.get(k), delta, s);
             if (!bonded && flowing && delta_kv > 0.0)
               {
                 // KV -> Maxwell: bond with the spring at the current Hertz force
-                const MaxwellState &old = P.maxwell[k];
-                P.maxwell[k] = MaxwellSintering::bond(sqrt_R * sqrt_R, delta, s,
-                                                      broken ? old.delta_v : 0.0,
-                                                      broken ? old.neck_law : 0.0);
+                const MaxwellState old = P.maxwell.get(k);
+                P.maxwell.set(k, MaxwellSintering::bond(sqrt_R * sqrt_R, delta, s,
+                                                        broken ? old.delta_v : 0.0,
+                                                        broken ? old.neck_law : 0.0));
                 if (w_act < 1.0 && !broken)
                   {
                     // smooth activation (docs/model.md section 4.10): the bond keeps the
@@ -108,7 +112,7 @@ namespace hotpress::dem
               }
             if (bonded)
               {
-                MaxwellState &st  = P.maxwell[k];
+                MaxwellState  st   = P.maxwell.get(k);
                 const double  rbar = 2.0 * sqrt_R * sqrt_R; // rbar = 2 r_i r_j/(r_i + r_j) = 2 R*
                 const double  bound = maxwell->neck_cap(rbar, std::min(R[i], R[j]));
                 const auto res = maxwell->step(st, delta, c.vn, dt, E_star, sqrt_R, rbar, bound,
@@ -152,6 +156,7 @@ namespace hotpress::dem
                   }
                 else if (visc_t == 0.0)
                   P.sx[k] = P.sy[k] = P.sz[k] = 0.0;
+                P.maxwell.set(k, st);
               }
           }
         if (!bonded)

@@ -26,7 +26,7 @@ namespace hotpress::dem
         const double         delta = sep.overlap(); // r_i + r_j - d
         const bool   bonded = (P.flags[k] & PairContacts::bonded) && !P.maxwell.empty();
         const bool   broken = (P.flags[k] & PairContacts::broken) && !P.maxwell.empty();
-        const double d_kv   = broken ? MaxwellSintering::broken_bond_overlap(P.maxwell[k], delta, radius_scale_)
+        const double d_kv   = broken ? MaxwellSintering::broken_bond_overlap(P.maxwell.get(k), delta, radius_scale_)
                                      : delta;
         if (!(d_kv > 0.0) && !bonded)
           continue;
@@ -36,7 +36,7 @@ namespace hotpress::dem
         if (bonded)
           {
             // the Maxwell spring, 2 E* sqrt(R* |delta_e|); the tangential element k_t = ratio k
-            k_n = MaxwellSintering::spring_stiffness(E_star_pp_, sqrt_R, P.maxwell[k].delta_e);
+            k_n = MaxwellSintering::spring_stiffness(E_star_pp_, sqrt_R, P.maxwell.delta_e[k]);
             k_t = parameters_.sintering.tangential_viscosity_fraction > 0.0 ? kt_ratio * k_n : 0.0;
           }
         else

@@ -125,7 +125,7 @@ TEST(ParticleFields, BondedPairHasItsNeck)
   const viz::ContactNetwork net = viz::contact_network(sys);
   ASSERT_EQ(net.size(), 1u);
   EXPECT_EQ(net.bonded[0], 1);
-  EXPECT_DOUBLE_EQ(net.neck_radius[0], sys.pairs().maxwell[0].neck * sys.radius_scale());
+  EXPECT_DOUBLE_EQ(net.neck_radius[0], sys.pairs().maxwell.neck[0] * sys.radius_scale());
   EXPECT_GT(net.neck_ratio[0], 0.0);
   EXPECT_LT(net.neck_ratio[0], 1.0);
   const viz::ParticleFields f = viz::particle_fields(sys, net);

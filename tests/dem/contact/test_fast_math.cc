@@ -13,18 +13,29 @@ TEST(FastMath, CubeRootMatchesTheLibraryToAFewUlp)
     {
       // magnitudes from 1e-300 to 1e300 (overlaps squared are ~1e-16..1e-12)
       const double x = std::pow(10.0, -300.0 + 600.0 * rng.uniform()) * (1.0 + rng.uniform());
-      const double a = hotpress::dem::cbrt_nonnegative(x), b = std::cbrt(x);
-      worst = std::max(worst, std::fabs(a - b) / b);
+      worst = std::max(worst, std::fabs(hotpress::dem::cbrt_fast(x) - std::cbrt(x)) / std::cbrt(x));
     }
-  EXPECT_LT(worst, 1e-15); // a few ulp
-  double worst_fast = 0.0;
+  EXPECT_LT(worst, 2e-15); // the division-free Newton steps reach full precision
+  EXPECT_EQ(hotpress::dem::cbrt_fast(0.0), 0.0);
+  EXPECT_EQ(hotpress::dem::cbrt_fast(-1.0), 0.0);
+  EXPECT_EQ(hotpress::dem::cbrt_fast(NAN), 0.0);
+  EXPECT_NEAR(hotpress::dem::cbrt_fast(27.0), 3.0, 4.0 * 3.0 * 2.2e-16);
+}
+
+TEST(FastMath, OneMinusExpMatchesExpm1ToAnUlp)
+{
+  hotpress::dem::Random rng(23);
+  double                worst = 0.0;
   for (int k = 0; k < 200000; ++k)
     {
-      const double x = std::pow(10.0, -300.0 + 600.0 * rng.uniform()) * (1.0 + rng.uniform());
-      worst_fast = std::max(worst_fast, std::fabs(hotpress::dem::cbrt_fast(x) - std::cbrt(x)) / std::cbrt(x));
+      // dt/tau from 1e-300 (a nearly rigid dashpot) to 700 (relaxed within the step)
+      const double h = k % 4 == 0 ? 700.0 * rng.uniform() : std::pow(10.0, -300.0 + 302.8 * rng.uniform());
+      const double exact = -std::expm1(-h);
+      worst = std::max(worst, std::fabs(hotpress::dem::one_minus_exp_neg(h) - exact) / exact);
     }
-  EXPECT_LT(worst_fast, 2e-15); // the division-free Newton steps reach full precision
-  EXPECT_EQ(hotpress::dem::cbrt_nonnegative(0.0), 0.0);
-  EXPECT_EQ(hotpress::dem::cbrt_nonnegative(-1.0), 0.0);
-  EXPECT_DOUBLE_EQ(hotpress::dem::cbrt_nonnegative(27.0), 3.0);
+  EXPECT_LT(worst, 4e-16);
+  EXPECT_EQ(hotpress::dem::one_minus_exp_neg(0.0), 0.0);
+  EXPECT_EQ(hotpress::dem::one_minus_exp_neg(INFINITY), 1.0); // a dashpot without viscosity
+  EXPECT_EQ(hotpress::dem::one_minus_exp_neg(800.0), 1.0);
+  EXPECT_EQ(hotpress::dem::one_minus_exp_neg(1e-20), 1e-20); // no cancellation
 }

@@ -1,0 +1,233 @@
+// DemSystem: the contact kernel, the bonds' forces on vector registers.
+//
+// In the sintering state most contacts of a step are bonds, and every bond
+// takes the same arithmetic: the kinematics of the pair, the Maxwell update
+// (flowing or frozen, selected per contact; docs/model.md section 4), the
+// force. bond_lanes runs it over all contacts of the list, eight at a time
+// on AVX-512 (the particle state gathered by index, the contact state in
+// arrays: PairContacts, MaxwellStore), writes the results of the bonds that
+// hold and marks them; while the smooth activation lasts, fading_lanes adds
+// the bonds' fading friction spring (section 4.10). The rest (the contacts
+// that are not bonds, a bond breaking now) is left to the general loop
+// (pair_forces.cc), which starts again from the committed state. The laws
+// are the inline functions the general loop calls (maxwell_sintering.h,
+// coulomb_friction.h, fast_math.h), written without branches for this.
+//
+// Compiled without FMA contraction (dem/CMakeLists.txt): the vector body
+// and the scalar remainder of a loop then round every operation alike, so
+// a contact gets the same bits whichever lane or thread computes it, and
+// the results stay independent of the thread count. The forces go to
+// per-contact buffers, gathered per particle in a fixed order
+// (integration.cc). GCC 12 vectorises these loops only as written: the
+// masks all of the width of the doubles (flags widened to 64 bits, the
+// capped flag a double), no conditional loads, the law inlined, the
+// pointers copied into registers; dem/CMakeLists.txt writes its report to
+// pair_kernel.vec.txt in the build directory, where each loop must appear
+// as "loop vectorized".
+
+#include "dem/engine/dem_system.h"
+
+#include <cmath>
+
+#include <omp.h>
+
+namespace hotpress::dem
+{
+  namespace
+  {
+    /// What the kernel reads and writes: the particle state, the pair list's
+    /// constants, history and result buffers.
+    struct KernelArrays
+    {
+      const double        *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *r;
+      const std::uint32_t *i, *j;
+      const double        *sqrt_R0, *m_star;
+      std::uint8_t        *flags, *done;
+      double              *delta_v, *delta_e, *neck, *delta_max, *neck_law, *capped;
+      double              *spring_force; ///< F_M of each bond, for fading_lanes (scratch)
+      double *fx, *fy, *fz, *cx, *cy, *cz, *li, *lj, *fn, *sx, *sy, *sz;
+    };
+    struct KernelConstants
+    {
+      double                  dt, E_star, G_star, sqrt_s, s, D_eff, w_act;
+      bool                    flowing;
+      const KelvinVoigt      *kv;
+      const MaxwellSintering *maxwell;
+    };
+
+    /// The kinematics of pair k (contact_kinematics.h): n from i to j, the
+    /// overlap, the lever arms on the radical plane, the relative velocity at
+    /// the contact point v_r = v_i - v_j + (l_i w_i + l_j w_j) x n, split
+    /// into d(delta)/dt = v_r . n and v_t. Without Tangential, only
+    /// d(delta)/dt = (v_i - v_j) . n (the spin term is normal to n; leaving
+    /// it out saves the gathers of the spins).
+    struct Lane
+    {
+      double d2, r_sum, d, nx, ny, nz, delta, li, lj, vn;
+      Vec3d  vt;
+    };
+    template <bool Tangential>
+    HOTPRESS_LANE Lane lane_kinematics(const KernelArrays &A, const std::uint32_t i, const std::uint32_t j)
+    {
+      Lane         c;
+      const double dx = A.x[j] - A.x[i], dy = A.y[j] - A.y[i], dz = A.z[j] - A.z[i];
+      c.d2 = dx * dx + dy * dy + dz * dz, c.r_sum = A.r[i] + A.r[j];
+      c.d = std::sqrt(c.d2);
+      const double inv_d = 1.0 / c.d;
+      c.nx = dx * inv_d, c.ny = dy * inv_d, c.nz = dz * inv_d;
+      c.delta = c.r_sum - c.d;
+      c.li    = 0.5 * (c.d + (A.r[i] - A.r[j]) * c.r_sum * inv_d), c.lj = c.d - c.li;
+      double vrx = A.vx[i] - A.vx[j], vry = A.vy[i] - A.vy[j], vrz = A.vz[i] - A.vz[j];
+      if constexpr (Tangential)
+        {
+          const double ax = c.li * A.wx[i] + c.lj * A.wx[j], ay = c.li * A.wy[i] + c.lj * A.wy[j],
+                       az = c.li * A.wz[i] + c.lj * A.wz[j];
+          vrx += ay * c.nz - az * c.ny, vry += az * c.nx - ax * c.nz, vrz += ax * c.ny - ay * c.nx;
+        }
+      c.vn = vrx * c.nx + vry * c.ny + vrz * c.nz;
+      c.vt = {vrx - c.vn * c.nx, vry - c.vn * c.ny, vrz - c.vn * c.nz};
+      return c;
+    }
+
+    /// The force buffers of contact k: on i -F_n n + F_t; torque arms l_i n x F_t
+    /// on i, l_j n x F_t on j.
+    HOTPRESS_LANE void store_force(const KernelArrays &A, const std::size_t k, const Lane &c,
+                                   const double Fn, const double Ftx, const double Fty, const double Ftz)
+    {
+      A.fn[k] = Fn;
+      A.fx[k] = -Fn * c.nx + Ftx, A.fy[k] = -Fn * c.ny + Fty, A.fz[k] = -Fn * c.nz + Ftz;
+      A.cx[k] = c.ny * Ftz - c.nz * Fty, A.cy[k] = c.nz * Ftx - c.nx * Ftz, A.cz[k] = c.nx * Fty - c.ny * Ftx;
+      A.li[k] = c.li, A.lj[k] = c.lj;
+    }
+
+    /// The bonds of [begin, end) (maxwell_sintering.h), flowing or frozen;
+    /// each bond that holds is done, one that breaks now is left to the
+    /// general loop. Fading (the smooth activation has not ended): the
+    /// bond's friction spring is left to fading_lanes, which this loop
+    /// hands the spring force F_M.
+    template <bool Flowing, bool Fading>
+    void bond_lanes(const KernelArrays &arrays, const KernelConstants &C, const std::size_t begin,
+                    const std::size_t end)
+    {
+      // a copy of the pointers in registers: the byte stores (flags) could
+      // otherwise alias them, and the loop would reload them at every contact
+      const KernelArrays A = arrays;
+      const double dt = C.dt, E_star = C.E_star, sqrt_s = C.sqrt_s, s = C.s, D_eff = C.D_eff;
+      const MaxwellSintering &law = *C.maxwell;
+#pragma GCC ivdep
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::int64_t  flags  = A.flags[k]; // (widened: masks of the width of the doubles)
+          const bool          bonded = (flags & PairContacts::bonded) != 0;
+          const std::uint32_t i = A.i[k], j = A.j[k];
+          const Lane          c = lane_kinematics<false>(A, i, j);
+          const double sqrt_R = A.sqrt_R0[k] * sqrt_s, m_star = A.m_star[k];
+          const double rbar   = 2.0 * sqrt_R * sqrt_R;
+          double dv = A.delta_v[k], de = A.delta_e[k], nk = A.neck[k], dm = A.delta_max[k];
+          double nl = A.neck_law[k], cap = A.capped[k];
+          const MaxwellSintering::Result res =
+            law.step_fields(dv, de, nk, dm, nl, cap, c.delta, c.vn, dt, E_star, sqrt_R, rbar,
+                            law.neck_cap(rbar, std::min(A.r[i], A.r[j])), m_star, D_eff, Flowing, s,
+                            C.w_act);
+          const bool done = bonded & !law.breaks(nk, cap, res, Flowing, s);
+          A.done[k]       = done; // (every lane: the general loop takes the rest)
+          if (done)
+            {
+              A.flags[k] = static_cast<std::uint8_t>((c.delta > 0.0 ? PairContacts::touching : 0) |
+                                                     PairContacts::bonded);
+              A.delta_v[k] = dv, A.delta_e[k] = de, A.neck[k] = nk, A.delta_max[k] = dm;
+              A.neck_law[k] = nl, A.capped[k] = cap;
+              if constexpr (Fading)
+                A.spring_force[k] = res.spring_force;
+              else
+                A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0; // a bond has no friction spring
+              store_force(A, k, c, res.normal_force, 0.0, 0.0, 0.0);
+            }
+        }
+    }
+
+    /// While the smooth activation lasts (w < 1), the friction spring of each
+    /// bond bond_lanes completed (docs/model.md section 4.10): the
+    /// contact's Coulomb spring (coulomb_friction.h) at the stiffness of the
+    /// elastic overlap, capped by mu F_M, its force fading in as (1 - w) F_t
+    /// (where the elastic overlap is <= 0, k_t = 0: no force, the spring kept
+    /// as it was). A loop of its own: with the Maxwell update in the same loop
+    /// GCC 12 did not vectorise it.
+    void fading_lanes(const KernelArrays &arrays, const KernelConstants &C, const std::size_t begin,
+                      const std::size_t end)
+    {
+      const KernelArrays A = arrays;
+      const double dt = C.dt, fade = 1.0 - C.w_act, sqrt_s = C.sqrt_s;
+      const double kt_factor = C.kv->tangential_stiffness_factor(C.E_star, C.G_star); // k_t = factor a_H
+      const KelvinVoigt &kv  = *C.kv;
+#pragma GCC ivdep
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const bool   done = A.done[k] != 0;
+          const Lane   c    = lane_kinematics<true>(A, A.i[k], A.j[k]);
+          const double k_t  = kt_factor * (A.sqrt_R0[k] * sqrt_s) * std::sqrt(std::max(A.delta_e[k], 0.0));
+          const Vec3d  old{A.sx[k], A.sy[k], A.sz[k]};
+          Vec3d        spring = old;
+          bool         sliding;
+          const Vec3d  F  = kv.friction().template update<true>(spring, {c.nx, c.ny, c.nz}, c.vt, dt, k_t, A.m_star[k],
+                                                 std::max(A.spring_force[k], 0.0), sliding);
+          const bool   on = k_t > 0.0;
+          if (done)
+            {
+              const double Ftx = on ? fade * F.x : 0.0, Fty = on ? fade * F.y : 0.0,
+                           Ftz = on ? fade * F.z : 0.0;
+              A.sx[k] = on ? spring.x : old.x, A.sy[k] = on ? spring.y : old.y;
+              A.sz[k] = on ? spring.z : old.z;
+              store_force(A, k, c, A.fn[k], Ftx, Fty, Ftz);
+            }
+        }
+    }
+  } // namespace
+
+  bool DemSystem::pair_kernel_applies(const bool sintering) const
+  {
+    // the bonds of the sintering state; the cold contacts stay with the
+    // general loop, whose early exit for the pairs apart beat full vector
+    // lanes (measured: 69 against 64 ns a particle-step on the cold bench);
+    // a tangential viscosity of the bonds: the general loop alone
+    return sintering && parameters_.sintering.tangential_viscosity_fraction == 0.0;
+  }
+
+  void DemSystem::compute_pair_kernel(const double dt)
+  {
+    const std::size_t n_pairs = pairs_.size();
+    kernel_done_.resize(n_pairs);
+    kernel_spring_force_.resize(n_pairs);
+    ParticleStore     &Pp = particles_;
+    PairContacts      &P  = pairs_;
+    MaxwellStore      &M  = P.maxwell;
+    const KernelArrays A{Pp.x.data(), Pp.y.data(), Pp.z.data(), Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
+                         Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(), P.i.data(), P.j.data(),
+                         P.sqrt_R0.data(), P.m_star.data(), P.flags.data(), kernel_done_.data(),
+                         M.delta_v.data(), M.delta_e.data(), M.neck.data(), M.delta_max.data(),
+                         M.neck_law.data(), M.capped.data(), kernel_spring_force_.data(), P.fx.data(),
+                         P.fy.data(), P.fz.data(), P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(),
+                         P.lj.data(), P.fn.data(), P.sx.data(), P.sy.data(), P.sz.data()};
+    const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
+                            activation_reached_, diffusion_active_, &pair_law_, maxwell_.get()};
+    const bool flowing = diffusion_active_, fading = activation_reached_ < 1.0;
+    const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
+                                 : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
+    const auto run     = [&](const std::size_t begin, const std::size_t end) {
+      bonds(A, C, begin, end);
+      if (fading)
+        fading_lanes(A, C, begin, end);
+    };
+    if (threads_ == 1)
+      {
+        run(0, n_pairs);
+        return;
+      }
+#pragma omp parallel num_threads(threads_)
+    {
+      // each thread its share of the list, the same for both loops
+      const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
+      run(n_pairs * t / T, n_pairs * (t + 1) / T);
+    }
+  }
+} // namespace hotpress::dem
