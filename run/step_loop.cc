@@ -82,7 +82,10 @@ namespace hotpress::run
     const auto     &sched    = scene_.process.schedule;
     const unsigned  dt_every = scene_.dem.dem.integration.time_step_interval;
     const bool      has_top  = s.walls().present[dem::top_punch] && has_die_;
+    // the servo's filter follows beta above the beta it was tuned for: the
+    // loading's own while loading (the load hold may raise it), beta0 after
     const double    base_beta = scene_.dem.dem.integration.mass_scaling;
+    const double    load_beta = scene_.dem.dem.integration.loading_mass_scaling;
     // (t_end may be +infinity: run to the end of the schedule)
     const double t_stop = std::isfinite(t_end) ? t_end - 1e-12 * std::max(1.0, std::fabs(t_end)) : t_end;
     while (L.t < t_stop)
@@ -117,10 +120,10 @@ namespace hotpress::run
           {
             const auto  &r  = s.reactions();
             const double A  = s.walls().face_area();
-            v_top           = servo_.velocity(schedule_.pressure(L.t), r.normal_force[dem::top_punch] / A,
-                                              r.stiffness[dem::top_punch], A, L.dt,
-                                              schedule_.stage() == coupling::Stage::loading,
-                                              std::sqrt(std::max(1.0, s.mass_scaling() / base_beta)));
+            const bool loading = schedule_.stage() == coupling::Stage::loading;
+            v_top = servo_.velocity(schedule_.pressure(L.t), r.normal_force[dem::top_punch] / A,
+                                    r.stiffness[dem::top_punch], A, L.dt, loading,
+                                    std::sqrt(std::max(1.0, s.mass_scaling() / (loading ? load_beta : base_beta))));
             s.walls().v_top = v_top;
           }
         // 6. one DEM step (the engine also moves the punch faces by their velocities)
@@ -169,7 +172,10 @@ namespace hotpress::run
     if (before == coupling::Stage::loading && m.energy_ratio >= scene_.process.schedule.rest_energy_ratio)
       s_.stats.warnings.push_back(not_at_rest_warning(m.energy_ratio));
     if (before == coupling::Stage::loading)
-      dem_->set_gravity(0.0);
+      {
+        dem_->set_gravity(0.0);
+        s_.loop.slow_flow_limit = 1.0; // the load hold's guard hands over to the slow-flow one at beta0
+      }
     if (before == coupling::Stage::loading || schedule_.stage() == coupling::Stage::unloading)
       {
         // the run's own mass scaling after loading and for unloading (docs/model.md section 6.6)
@@ -189,19 +195,29 @@ namespace hotpress::run
   /// D_eff so far and the D_eff of the schedule's peak temperature; frozen
   /// (D_eff = 0), the cap. While the contact law changes (the activation
   /// interval, heating) beta is at most beta0 and the guard may take it down
-  /// to beta0 times the activation floor. Updated with the time step.
+  /// to beta0 times the activation floor. In the load hold ('load hold mass
+  /// scaling') the same guard, with half the rest criterion as its bound,
+  /// lets beta rise from the loading's own up to beta0. Updated with the time
+  /// step.
   void ProcessRun::update_slow_flow_mass_scaling()
   {
     const auto  &in    = scene_.dem.dem.integration;
     const double cap   = in.slow_flow_mass_scaling_cap;
     const double floor = in.activation_mass_scaling_floor;
     const auto   stage = schedule_.stage();
-    if ((!(cap > 1.0) && !(floor < 1.0)) || stage == coupling::Stage::loading ||
-        stage == coupling::Stage::unloading || stage == coupling::Stage::finished)
-      return;
     LoopState   &L     = s_.loop;
+    // the load hold: after the ramp, while the packing comes to rest under
+    // the load, beta may rise from the loading's own towards beta0
+    const bool hold = stage == coupling::Stage::loading && in.load_hold_mass_scaling &&
+                      L.t - schedule_.stage_start() >= scene_.process.schedule.loading_time &&
+                      in.loading_mass_scaling < in.mass_scaling;
+    if (stage == coupling::Stage::loading && !hold)
+      return;
+    if (!hold && ((!(cap > 1.0) && !(floor < 1.0)) || stage == coupling::Stage::unloading ||
+                  stage == coupling::Stage::finished))
+      return;
     const double D_ref = std::max(L.peak_diffusivity, dem_->effective_diffusivity_at(schedule_.peak_temperature()));
-    if (!(D_ref > 0.0))
+    if (!hold && !(D_ref > 0.0))
       return;
     // the contact law changes from the last update before T_act to the end of
     // the activation interval, while heating: the friction springs let go and
@@ -213,7 +229,10 @@ namespace hotpress::run
         activating = T_next >= dem_->material().activation_temperature &&
                      dem_->activation_weight(dem_->temperature()) < 1.0;
       }
-    const double lowest = activating ? floor : 1.0, highest = activating ? 1.0 : cap;
+    const double lowest  = hold ? in.loading_mass_scaling / in.mass_scaling : activating ? floor : 1.0;
+    const double highest = hold || activating ? 1.0 : cap;
+    if (hold && L.slow_flow_updates == 0)
+      L.slow_flow_limit = lowest; // the hold starts from the loading's beta
     // the guard: beta rises only while the packing is quasi-static. The
     // kinetic/elastic ratio is measured at every update; where the packing
     // moves at a pace the flow sets, the kinetic energy grows as beta, so
@@ -224,7 +243,9 @@ namespace hotpress::run
     // it may grow 4x, every 10th update
     ++L.slow_flow_updates;
     {
-      const double bound = activating ? 0.5e-2 : 1e-2, target = activating ? 0.25e-2 : bound / 3.0;
+      // (the hold: half the rest criterion, so that the packing still counts as at rest)
+      const double bound  = hold ? 0.5 * scene_.process.schedule.rest_energy_ratio : activating ? 0.5e-2 : 1e-2;
+      const double target = activating ? 0.25e-2 : bound / 3.0;
       const double ratio = dem::energy_ratio(*dem_);
       const double now   = dem_->mass_scaling() / in.mass_scaling;
       if (ratio > bound)
@@ -233,6 +254,13 @@ namespace hotpress::run
         L.slow_flow_limit = 4.0 * L.slow_flow_limit;
       L.slow_flow_limit = std::clamp(L.slow_flow_limit, lowest, highest);
     }
+    if (hold)
+      {
+        const double beta = in.mass_scaling * L.slow_flow_limit;
+        if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)
+          dem_->set_mass_scaling(beta);
+        return;
+      }
     const double D      = dem_->effective_diffusivity();
     // the guard's limit; bounded by (D_ref/D_eff)^2 only with the diffusivity criterion
     const double factor = in.slow_flow_diffusivity_bound

@@ -217,6 +217,15 @@ namespace hotpress::scene
                       "On top of beta, particles smaller than the specimen's median radius r_m get their masses\n"
                       "scaled by (r_m/r)^2, so that their contact periods are about those of the median particle\n"
                       "and the smallest no longer set the time step (docs/model.md section 6.6).");
+    prm.declare_entry("load hold mass scaling", "true", Bool(),
+                      "In the load hold (after the loading ramp, before heating) beta rises from 'loading mass\n"
+                      "scaling' towards 'mass scaling' while the packing rests: the slow-flow guard with half the\n"
+                      "'rest energy ratio' as its bound; false: 'loading mass scaling' until heating starts\n"
+                      "(docs/model.md section 6.6).");
+    prm.declare_entry("vector bond kernel", "true", Bool(),
+                      "The bonds' forces eight at a time on the CPU's vector registers (the same laws; results\n"
+                      "independent of the thread count); false: the general contact loop for every contact, whose\n"
+                      "rounding differs (for comparison).");
     prm.declare_entry("activation mass scaling floor", "0.01", P::in_range(1e-6, 1, ""),
                       "While the contact law changes (the activation interval while heating) the same guard may\n"
                       "lower beta down to this fraction of 'mass scaling', keeping the kinetic/elastic energy of\n"
@@ -276,6 +285,8 @@ namespace hotpress::scene
     i.slow_flow_diffusivity_bound = pt.flag("slow-flow diffusivity bound");
     i.activation_mass_scaling_floor = pt.number("activation mass scaling floor");
     i.equal_period_mass_scaling     = pt.flag("equal-period mass scaling");
+    i.load_hold_mass_scaling        = pt.flag("load hold mass scaling");
+    i.vector_kernel                 = pt.flag("vector bond kernel");
     i.safety_factor           = pt.number("safety factor");
     i.max_time_step           = pt.number("maximum time step [s]");
     i.floor_coordination      = pt.number("time step floor coordination");

@@ -83,6 +83,15 @@ namespace hotpress::dem
     /// multiplied by (r_m / r0)^2 more, so that its contact periods are about
     /// those of the median particle and the smallest no longer set the step.
     bool     equal_period_mass_scaling = false;
+    /// In the load hold of a process run (after the loading ramp) beta may
+    /// rise from loading_mass_scaling towards mass_scaling while the packing
+    /// rests, under the kinetic/elastic guard of the slow-flow mass scaling
+    /// with half the rest criterion as its bound (docs/model.md section 6.6).
+    bool     load_hold_mass_scaling = true;
+    /// The bonds' forces by the contact kernel on vector lanes
+    /// (dem/engine/pair_kernel.cc); false: the general loop for every contact
+    /// (the same laws, other rounding; for comparison).
+    bool     vector_kernel = true;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
     double   max_time_step        = 10.0;   ///< upper bound on dt [s]
     unsigned time_step_interval   = 50;     ///< steps between dt updates

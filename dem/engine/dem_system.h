@@ -94,6 +94,9 @@ namespace hotpress::dem
     std::uint64_t bonds_broken    = 0;
     /// Particles whose free surface ran out (their bonds stopped sintering).
     std::uint64_t surfaces_exhausted = 0;
+    /// Bond updates the contact kernel completed (pair_kernel.cc); the rest
+    /// of the contacts' updates went through the general loop.
+    std::uint64_t kernel_bonds = 0;
   };
 
   class DemSystem

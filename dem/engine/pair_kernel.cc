@@ -189,8 +189,10 @@ namespace hotpress::dem
     // the bonds of the sintering state; the cold contacts stay with the
     // general loop, whose early exit for the pairs apart beat full vector
     // lanes (measured: 69 against 64 ns a particle-step on the cold bench);
-    // a tangential viscosity of the bonds: the general loop alone
-    return sintering && parameters_.sintering.tangential_viscosity_fraction == 0.0;
+    // a tangential viscosity of the bonds, or the kernel turned off: the
+    // general loop alone
+    return sintering && parameters_.integration.vector_kernel &&
+           parameters_.sintering.tangential_viscosity_fraction == 0.0;
   }
 
   void DemSystem::compute_pair_kernel(const double dt)
@@ -219,15 +221,17 @@ namespace hotpress::dem
         fading_lanes(A, C, begin, end);
     };
     if (threads_ == 1)
-      {
-        run(0, n_pairs);
-        return;
-      }
+      run(0, n_pairs);
+    else
 #pragma omp parallel num_threads(threads_)
-    {
-      // each thread its share of the list, the same for both loops
-      const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
-      run(n_pairs * t / T, n_pairs * (t + 1) / T);
-    }
+      {
+        // each thread its share of the list, the same for both loops
+        const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
+        run(n_pairs * t / T, n_pairs * (t + 1) / T);
+      }
+    std::uint64_t done = 0;
+    for (const std::uint8_t d : kernel_done_)
+      done += d;
+    counters_.kernel_bonds += done;
   }
 } // namespace hotpress::dem

@@ -125,3 +125,43 @@ TEST(ColdCompaction, LoadingIsQuasiStaticAt30And5MPa)
                   "quasi_static_single_beta");
   EXPECT_GT(single.max_ratio_loaded, 1e-2) << "the check sees a dynamic loading";
 }
+
+// The load hold's mass scaling (docs/model.md section 6.6): after the ramp,
+// beta rises from the loading's own while the packing rests, under the
+// kinetic/elastic guard bounded by half the rest criterion. Against the hold
+// at the loading's beta: fewer steps, the packing still at rest, heating at
+// the same time, the same punch stresses and density to the end of the hold.
+TEST(ColdCompaction, LoadHoldRaisesBetaWhileThePackingRests)
+{
+  struct Hold
+  {
+    double beta = 0, ratio = 0, top = 0, bottom = 0, rho = 0, t_end = 0, steps = 0;
+  };
+  auto run = [](const bool on, const std::string &name) {
+    const CsvTable h = hotpress::testing::run_input(
+                         "cold_compaction.prm",
+                         {"Run/stop time [min]=4.6", "Output/history interval [min]=0.1",
+                          std::string("Time integration/load hold mass scaling=") + (on ? "true" : "false")},
+                         name)
+                         .history();
+    const std::size_t stage = h.column("stage");
+    const auto beta = h.numeric_column("mass_scaling"), ratio = h.numeric_column("kinetic_elastic_ratio");
+    const auto top = h.numeric_column("punch_stress_MPa"), bot = h.numeric_column("bottom_punch_stress_MPa");
+    const auto rho = h.numeric_column("relative_density"), t = h.numeric_column("time_min");
+    const auto steps = h.numeric_column("steps");
+    Hold       r;
+    for (std::size_t k = 0; k < h.rows.size() && h.rows[k][stage] == "loading"; ++k)
+      r = {beta[k], ratio[k], top[k], bot[k], rho[k], t[k], steps[k]};
+    return r;
+  };
+  const Hold on = run(true, "load_hold_on"), off = run(false, "load_hold_off");
+  std::printf("[load hold] beta %.3g vs %.3g, kinetic/elastic %.3g vs %.3g, %.0f vs %.0f steps, rho %.5f vs %.5f\n",
+              on.beta, off.beta, on.ratio, off.ratio, on.steps, off.steps, on.rho, off.rho);
+  EXPECT_GT(on.beta, 10.0 * off.beta) << "beta rose in the hold";
+  EXPECT_LT(on.steps, 0.85 * off.steps);
+  EXPECT_LT(on.ratio, 0.5e-3) << "at rest: below half the rest criterion (1e-3)";
+  EXPECT_NEAR(on.t_end, off.t_end, 0.11) << "min: heating starts at the same time";
+  EXPECT_NEAR(on.top, off.top, 0.005 * off.top);
+  EXPECT_NEAR(on.bottom, off.bottom, 0.005 * off.bottom);
+  EXPECT_NEAR(on.rho, off.rho, 1e-4);
+}

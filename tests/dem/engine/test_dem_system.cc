@@ -509,3 +509,51 @@ TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
   EXPECT_NEAR(V10 / M10, 1.0, 1e-4) << "solid volume kept with a sweep every 10 steps";
   EXPECT_NEAR(V1 / M1, 1.0, 1e-5) << "solid volume kept with a sweep every step";
 }
+
+// The contact kernel (pair_kernel.cc) against the general loop: the same
+// laws on vector lanes, other rounding. A packing pressed cold, then hot
+// through the smooth activation (the bonds' fading friction spring) and
+// past it: the kernel's trajectories are the same for one and two threads
+// bit for bit, and follow the general loop's to rounding.
+TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
+{
+  const std::vector<Ball>        balls = random_cloud(200, 7, 18e-6, 25e-6);
+  const material::PowderMaterial m;
+  struct Run
+  {
+    std::vector<double> x, z;
+    std::uint64_t       kernel_bonds = 0, bonded = 0;
+  };
+  auto run = [&](const bool kernel, const int threads, const double T_hot) {
+    DemParameters p;
+    p.integration.threads       = threads;
+    p.integration.vector_kernel = kernel;
+    DemSystem s(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+    for (int k = 0; k < 400; ++k)
+      {
+        s.set_temperature(k < 100 ? 300.0 : T_hot);
+        s.walls().v_top = -2e-8;
+        s.step(0.05);
+      }
+    Run r;
+    r.x = s.particles().x, r.z = s.particles().z;
+    r.kernel_bonds = s.counters().kernel_bonds;
+    r.bonded       = measure(s).bonded;
+    return r;
+  };
+  // w < 1 (75 K into the 150 K activation interval) and w = 1
+  for (const double T_hot : {m.activation_temperature + 75.0, m.activation_temperature + 300.0})
+    {
+      const Run one = run(true, 1, T_hot), two = run(true, 2, T_hot), general = run(false, 1, T_hot);
+      ASSERT_GT(one.bonded, 20u) << "the packing sintered";
+      EXPECT_GT(one.kernel_bonds, 300u * one.bonded / 2) << "the kernel took the bonds";
+      EXPECT_EQ(general.kernel_bonds, 0u);
+      EXPECT_EQ(one.x, two.x) << "bitwise, T = " << T_hot;
+      EXPECT_EQ(one.z, two.z) << "bitwise, T = " << T_hot;
+      double worst = 0.0;
+      for (std::size_t p = 0; p < one.z.size(); ++p)
+        worst = std::max({worst, std::fabs(one.z[p] - general.z[p]), std::fabs(one.x[p] - general.x[p])});
+      EXPECT_LT(worst, 1e-14) << "m, T = " << T_hot << " (the particles are 2-8 um; measured 1.2e-16)";
+      EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
+    }
+}
