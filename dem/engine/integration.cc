@@ -24,17 +24,13 @@ namespace hotpress::dem
           {
             const std::uint32_t code = incidence_[e];
             const std::uint32_t k    = code >> 1;
-            if (code & 1u)
-              {
-                // p is j: force -f, torque l_j c
-                Fx -= P.fx[k], Fy -= P.fy[k], Fz -= P.fz[k];
-                Tx += P.lj[k] * P.cx[k], Ty += P.lj[k] * P.cy[k], Tz += P.lj[k] * P.cz[k];
-              }
-            else
-              {
-                Fx += P.fx[k], Fy += P.fy[k], Fz += P.fz[k];
-                Tx += P.li[k] * P.cx[k], Ty += P.li[k] * P.cy[k], Tz += P.li[k] * P.cz[k];
-              }
+            // p is i: force f, torque l_i c; p is j: force -f, torque l_j c.
+            // Selected, not branched (the side is unpredictable); x + (-1) f
+            // is x - f exactly, so the sums keep their bits.
+            const bool   is_j = (code & 1u) != 0;
+            const double sgn  = is_j ? -1.0 : 1.0, l = is_j ? P.lj[k] : P.li[k];
+            Fx += sgn * P.fx[k], Fy += sgn * P.fy[k], Fz += sgn * P.fz[k];
+            Tx += l * P.cx[k], Ty += l * P.cy[k], Tz += l * P.cz[k];
           }
         for (unsigned w = 0; w < n_walls; ++w)
           {
