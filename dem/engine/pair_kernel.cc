@@ -50,7 +50,6 @@ namespace hotpress::dem
     struct KernelConstants
     {
       double                  dt, E_star, G_star, sqrt_s, s, D_eff, w_act;
-      bool                    flowing;
       const KelvinVoigt      *kv;
       const MaxwellSintering *maxwell;
     };
@@ -211,7 +210,7 @@ namespace hotpress::dem
                          P.fy.data(), P.fz.data(), P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(),
                          P.lj.data(), P.fn.data(), P.sx.data(), P.sy.data(), P.sz.data()};
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
-                            activation_reached_, diffusion_active_, &pair_law_, maxwell_.get()};
+                            activation_reached_, &pair_law_, maxwell_.get()};
     const bool flowing = diffusion_active_, fading = activation_reached_ < 1.0;
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
