@@ -21,8 +21,86 @@ namespace hotpress::dem
       return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
     }
 
-    /// Cell-grid search: all pairs with d < r_a + r_b + skin, sorted keys.
-    std::vector<std::uint64_t> find_pairs(const ParticleStore &P, const double skin)
+    /// The cell grid of a search: cells of edge h, each particle's cell
+    /// coordinates, the particles of each cell (CSR).
+    struct CellGrid
+    {
+      int                        nx = 1, ny = 1, nz = 1;
+      double                     h = 0.0, skin = 0.0;
+      std::vector<int>           cx, cy, cz;
+      std::vector<std::uint32_t> start, items;
+    };
+
+    /// The pairs owned by the particles [a0, a1) (each pair by its larger
+    /// particle, ties by the lower index) with d < r_a + r_b + skin, as
+    /// sorted keys. Candidates are written without a branch and kept by
+    /// advancing the count: the ownership and distance tests are
+    /// unpredictable, and as branches they were most of the search's time.
+    std::vector<std::uint64_t> scan_pairs(const ParticleStore &P, const CellGrid &g, const std::size_t a0,
+                                          const std::size_t a1)
+    {
+      const double *__restrict X = P.x.data(), *__restrict Y = P.y.data(), *__restrict Z = P.z.data(),
+                               *__restrict Rr = P.r.data();
+      const std::uint32_t *__restrict It = g.items.data(), *__restrict St = g.start.data();
+      const int *__restrict Cx = g.cx.data(), *__restrict Cy = g.cy.data(), *__restrict Cz = g.cz.data();
+      const int    Nx = g.nx, Ny = g.ny, Nz = g.nz;
+      const double H = g.h, Skin = g.skin;
+      std::vector<std::uint64_t> keys(std::max<std::size_t>(16 * (a1 - a0), 1024));
+      std::size_t                count = 0;
+      for (std::size_t a = a0; a < a1; ++a)
+        {
+          const double ra = Rr[a], xa = X[a], ya = Y[a], za = Z[a];
+          const int    m  = int(std::ceil((2.0 * ra + Skin) / H));
+          for (int kz = std::max(0, Cz[a] - m); kz <= std::min(Nz - 1, Cz[a] + m); ++kz)
+            for (int ky = std::max(0, Cy[a] - m); ky <= std::min(Ny - 1, Cy[a] + m); ++ky)
+              for (int kx = std::max(0, Cx[a] - m); kx <= std::min(Nx - 1, Cx[a] + m); ++kx)
+                {
+                  const std::size_t   c  = (std::size_t(kz) * Ny + ky) * Nx + kx;
+                  const std::uint32_t e0 = St[c], e1 = St[c + 1];
+                  if (count + (e1 - e0) > keys.size())
+                    keys.resize(2 * keys.size() + (e1 - e0));
+                  std::uint64_t *__restrict K = keys.data();
+                  for (std::uint32_t e = e0; e < e1; ++e)
+                    {
+                      const std::uint32_t b     = It[e];
+                      const double        rb    = Rr[b];
+                      const bool          owned = (rb < ra) | ((rb == ra) & (b > a));
+                      const double        dx = X[b] - xa, dy = Y[b] - ya, dz = Z[b] - za;
+                      const double        cut = ra + rb + Skin;
+                      K[count] = pair_key(std::uint32_t(a), b);
+                      count += owned & (dx * dx + dy * dy + dz * dz < cut * cut);
+                    }
+                }
+        }
+      keys.resize(count);
+      std::sort(keys.begin(), keys.end());
+      return keys;
+    }
+
+    /// scan_pairs on several threads, each a share of the particles, the
+    /// sorted shares merged: the same keys in the same order. (In a function
+    /// of its own: with the parallel region in find_pairs, the serial scan
+    /// ran 2 % slower on process I.)
+    std::vector<std::uint64_t> scan_pairs_parallel(const ParticleStore &P, const CellGrid &g, const int threads)
+    {
+      const std::size_t                       n = P.size(), T = static_cast<std::size_t>(threads);
+      std::vector<std::vector<std::uint64_t>> part(T);
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+      for (int t = 0; t < threads; ++t)
+        part[std::size_t(t)] = scan_pairs(P, g, n * std::size_t(t) / T, n * std::size_t(t + 1) / T);
+      std::vector<std::uint64_t> keys;
+      for (const auto &k : part)
+        {
+          const std::size_t mid = keys.size();
+          keys.insert(keys.end(), k.begin(), k.end());
+          std::inplace_merge(keys.begin(), keys.begin() + std::ptrdiff_t(mid), keys.end());
+        }
+      return keys;
+    }
+
+    /// Cell-grid search: all pairs with d < r_a + r_b + skin, sorted keys
+    /// (with several threads each scans a share of the particles).
+    std::vector<std::uint64_t> find_pairs(const ParticleStore &P, const double skin, const int threads)
     {
       const std::size_t n = P.size();
       double xmin = INFINITY, ymin = INFINITY, zmin = INFINITY;
@@ -49,10 +127,14 @@ namespace hotpress::dem
       const int nz = std::max(1, int((zmax - zmin) / h) + 1);
       const std::size_t n_cells = std::size_t(nx) * ny * nz;
 
-      std::vector<int> cell_of(n);
-      std::vector<std::uint32_t> start(n_cells + 1, 0), items(n);
-      auto cell_index = [&](int cx, int cy, int cz) { return (std::size_t(cz) * ny + cy) * nx + cx; };
-      std::vector<int> cx(n), cy(n), cz(n);
+      CellGrid g;
+      g.nx = nx, g.ny = ny, g.nz = nz, g.h = h, g.skin = skin;
+      std::vector<int>            cell_of(n);
+      std::vector<std::uint32_t> &start = g.start, &items = g.items;
+      start.assign(n_cells + 1, 0), items.resize(n);
+      auto cell_index = [&](int kx, int ky, int kz) { return (std::size_t(kz) * ny + ky) * nx + kx; };
+      std::vector<int> &cx = g.cx, &cy = g.cy, &cz = g.cz;
+      cx.resize(n), cy.resize(n), cz.resize(n);
       for (std::size_t p = 0; p < n; ++p)
         {
           cx[p] = std::min(nx - 1, int((P.x[p] - xmin) / h));
@@ -68,40 +150,7 @@ namespace hotpress::dem
         for (std::size_t p = 0; p < n; ++p)
           items[fill[cell_of[p]]++] = std::uint32_t(p);
       }
-
-      // Candidates are written without a branch and kept by advancing the
-      // count (the ownership and distance tests are unpredictable: as
-      // branches they were most of the search's time).
-      std::vector<std::uint64_t> keys(std::max<std::size_t>(16 * n, 1024));
-      std::size_t                count = 0;
-      for (std::size_t a = 0; a < n; ++a)
-        {
-          const double ra = P.r[a], xa = P.x[a], ya = P.y[a], za = P.z[a];
-          const int    m  = int(std::ceil((2.0 * ra + skin) / h));
-          for (int kz = std::max(0, cz[a] - m); kz <= std::min(nz - 1, cz[a] + m); ++kz)
-            for (int ky = std::max(0, cy[a] - m); ky <= std::min(ny - 1, cy[a] + m); ++ky)
-              for (int kx = std::max(0, cx[a] - m); kx <= std::min(nx - 1, cx[a] + m); ++kx)
-                {
-                  const std::size_t c = cell_index(kx, ky, kz);
-                  const std::uint32_t e0 = start[c], e1 = start[c + 1];
-                  if (count + (e1 - e0) > keys.size())
-                    keys.resize(2 * keys.size() + (e1 - e0));
-                  for (std::uint32_t e = e0; e < e1; ++e)
-                    {
-                      const std::uint32_t b  = items[e];
-                      const double        rb = P.r[b];
-                      // the pair belongs to its larger particle (ties: lower index)
-                      const bool   owned = (rb < ra) | ((rb == ra) & (b > a));
-                      const double dx = P.x[b] - xa, dy = P.y[b] - ya, dz = P.z[b] - za;
-                      const double cut = ra + rb + skin;
-                      keys[count] = pair_key(std::uint32_t(a), b);
-                      count += owned & (dx * dx + dy * dy + dz * dz < cut * cut);
-                    }
-                }
-        }
-      keys.resize(count);
-      std::sort(keys.begin(), keys.end());
-      return keys;
+      return threads > 1 ? scan_pairs_parallel(P, g, threads) : scan_pairs(P, g, 0, n);
     }
   } // namespace
 
@@ -115,7 +164,7 @@ namespace hotpress::dem
     const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
 
     // --- particle pairs, history carried over by merging the sorted lists ---
-    const std::vector<std::uint64_t> keys = find_pairs(Pp, skin);
+    const std::vector<std::uint64_t> keys = find_pairs(Pp, skin, threads_);
     PairContacts old = std::move(pairs_);
     PairContacts &P  = pairs_;
     P = PairContacts{};
