@@ -211,10 +211,10 @@ namespace hotpress::run
     const bool hold = stage == coupling::Stage::loading && in.load_hold_mass_scaling &&
                       L.t - schedule_.stage_start() >= scene_.process.schedule.loading_time &&
                       in.loading_mass_scaling < in.mass_scaling;
-    if (stage == coupling::Stage::loading && !hold)
-      return;
-    if (!hold && ((!(cap > 1.0) && !(floor < 1.0)) || stage == coupling::Stage::unloading ||
-                  stage == coupling::Stage::finished))
+    const bool off = !(cap > 1.0) && !(floor < 1.0);
+    if (stage == coupling::Stage::loading ? !hold
+                                          : off || stage == coupling::Stage::unloading ||
+                                              stage == coupling::Stage::finished)
       return;
     const double D_ref = std::max(L.peak_diffusivity, dem_->effective_diffusivity_at(schedule_.peak_temperature()));
     if (!hold && !(D_ref > 0.0))
@@ -254,13 +254,8 @@ namespace hotpress::run
         L.slow_flow_limit = 4.0 * L.slow_flow_limit;
       L.slow_flow_limit = std::clamp(L.slow_flow_limit, lowest, highest);
     }
-    if (hold)
-      {
-        const double beta = in.mass_scaling * L.slow_flow_limit;
-        if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)
-          dem_->set_mass_scaling(beta);
-        return;
-      }
+    // (in the hold the limit is at most 1, below the cap and (D_ref/D_eff)^2 >= 1:
+    // the factor is the limit)
     const double D      = dem_->effective_diffusivity();
     // the guard's limit; bounded by (D_ref/D_eff)^2 only with the diffusivity criterion
     const double factor = in.slow_flow_diffusivity_bound

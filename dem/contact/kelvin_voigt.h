@@ -73,13 +73,13 @@ namespace hotpress::dem
     {
       return mindlin_ ? CoulombFriction::mindlin_stiffness(G_star, a_H) : ratio_ * k_n;
     }
-    /// k_t of a contact known by its k_n: with a_H = k_n/(2 E*), 8 G* a_H = k_n 4 G*/E* [N/m].
     /// k_t / a_H: 8 G* (Mindlin) or ratio 2 E*, so that k_t = factor a_H
     /// (the form the contact kernel uses, a constant of its loop).
     double tangential_stiffness_factor(const double E_star, const double G_star) const
     {
       return mindlin_ ? 8.0 * G_star : ratio_ * 2.0 * E_star;
     }
+    /// k_t of a contact known by its k_n: with a_H = k_n/(2 E*), 8 G* a_H = k_n 4 G*/E* [N/m].
     double tangential_stiffness_from_normal(const double E_star, const double G_star,
                                             const double k_n) const
     {

@@ -58,7 +58,8 @@ namespace hotpress::dem
     std::vector<double>        sx, sy, sz; ///< tangential spring [m] (KV) / tangential force [N] (bonded)
     std::vector<std::uint8_t>  flags;
     MaxwellStore               maxwell;    ///< allocated only when sintering can occur
-    // results of the last step (the per-contact forces only with several threads)
+    // results of the last step (the per-contact forces only with several
+    // threads or the contact kernel)
     std::vector<double> fx, fy, fz; ///< force on i [N]
     std::vector<double> cx, cy, cz; ///< n x F_t [N]; torque on i = l_i c, on j = l_j c
     std::vector<double> li, lj;     ///< lever arms [m]

@@ -62,7 +62,7 @@ namespace hotpress::dem
     /// it out saves the gathers of the spins).
     struct Lane
     {
-      double d2, r_sum, d, nx, ny, nz, delta, li, lj, vn;
+      double d, nx, ny, nz, delta, li, lj, vn;
       Vec3d  vt;
     };
     template <bool Tangential>
@@ -70,12 +70,12 @@ namespace hotpress::dem
     {
       Lane         c;
       const double dx = A.x[j] - A.x[i], dy = A.y[j] - A.y[i], dz = A.z[j] - A.z[i];
-      c.d2 = dx * dx + dy * dy + dz * dz, c.r_sum = A.r[i] + A.r[j];
-      c.d = std::sqrt(c.d2);
+      const double r_sum = A.r[i] + A.r[j];
+      c.d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double inv_d = 1.0 / c.d;
       c.nx = dx * inv_d, c.ny = dy * inv_d, c.nz = dz * inv_d;
-      c.delta = c.r_sum - c.d;
-      c.li    = 0.5 * (c.d + (A.r[i] - A.r[j]) * c.r_sum * inv_d), c.lj = c.d - c.li;
+      c.delta = r_sum - c.d;
+      c.li    = 0.5 * (c.d + (A.r[i] - A.r[j]) * r_sum * inv_d), c.lj = c.d - c.li;
       double vrx = A.vx[i] - A.vx[j], vry = A.vy[i] - A.vy[j], vrz = A.vz[i] - A.vz[j];
       if constexpr (Tangential)
         {
