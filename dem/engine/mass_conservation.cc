@@ -46,9 +46,11 @@
 
 #include "dem/contact/lens_geometry.h"
 #include "dem/engine/dem_system.h"
+#include "dem/engine/thread_shares.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hotpress::dem
 {
@@ -77,9 +79,7 @@ namespace hotpress::dem
     lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
     // 1. each bond's lens at the distance of its viscous overlap, the mass
     //    share of particle i, the parts of the spheres' surfaces inside the other
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (std::size_t k = 0; k < m; ++k)
-      {
+    for_each_index(threads_, m, [&](const std::size_t k) {
         const std::uint32_t i = C.i[k], j = C.j[k];
         const double        ri = P.r[i], rj = P.r[j];
         const double        dv = (C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0
@@ -88,7 +88,7 @@ namespace hotpress::dem
         if (!(dv > 0.0))
           {
             lens_volume_[k] = lens_share_i_[k] = lens_area_i_[k] = lens_area_j_[k] = 0.0;
-            continue;
+            return;
           }
         const Lens   L  = lens(ri, rj, dv);
         const double mi = P.r0[i] * P.r0[i] * P.r0[i], mj = P.r0[j] * P.r0[j] * P.r0[j];
@@ -96,14 +96,20 @@ namespace hotpress::dem
         lens_share_i_[k] = mi / (mi + mj);
         lens_area_i_[k]  = 2.0 * M_PI * ri * L.h_i;
         lens_area_j_[k]  = 2.0 * M_PI * rj * L.h_j;
-      }
+      });
     // 2. each particle's share of its lenses, its derivative and its surface
     //    inside its neighbours, and one Newton step of its radius (Jacobi)
-    bool   any_exhausted = false, any = false;
-    double max_dr        = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
-  reduction(|| : any_exhausted, any) reduction(max : max_dr)
-    for (std::size_t p = 0; p < n; ++p)
+    // (each thread's flags and largest growth, then combined)
+    struct Share
+    {
+      bool   any_exhausted = false, any = false;
+      double max_dr        = 0.0;
+    };
+    std::vector<Share> shares(std::size_t(std::max(threads_, 1)));
+    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, const int t) {
+      bool   any_exhausted = false, any = false;
+      double max_dr        = 0.0;
+      for (std::size_t p = begin; p < end; ++p)
       {
         double lost = 0.0, dlost = 0.0, inside = 0.0;
         for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
@@ -137,14 +143,18 @@ namespace hotpress::dem
         if (grown_[p] != 0.0)
           any = true, max_dr = std::max(max_dr, std::fabs(grown_[p]));
       }
+      shares[std::size_t(t)] = Share{any_exhausted, any, max_dr};
+    });
+    bool   any_exhausted = false, any = false;
+    double max_dr        = 0.0;
+    for (const Share &sh : shares)
+      any_exhausted |= sh.any_exhausted, any |= sh.any, max_dr = std::max(max_dr, sh.max_dr);
     if (!any && !any_exhausted)
       return;
     // 3. the growth is geometric: into the viscous and largest overlaps of the
     //    bonds (at T0), R* of every contact follows the radii
     const double inv_s = 1.0 / s;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (std::size_t k = 0; k < m; ++k)
-      {
+    for_each_index(threads_, m, [&](const std::size_t k) {
         const std::uint32_t i = C.i[k], j = C.j[k];
         const double        g = grown_[i] + grown_[j];
         if (g != 0.0)
@@ -159,7 +169,7 @@ namespace hotpress::dem
         if (any_exhausted && (exhausted_[i] || exhausted_[j]) &&
             (C.flags[k] & PairContacts::bonded) && C.maxwell.capped[k] == 0.0)
           C.maxwell.capped[k] = 1.0; // no free surface left: sintering of this bond ends
-      }
+      });
     for (std::size_t p = 0; p < n; ++p)
       counters_.surfaces_exhausted += exhausted_[p];
     growth_dr_ += max_dr;

@@ -26,10 +26,10 @@
 // as "loop vectorized".
 
 #include "dem/engine/dem_system.h"
+#include "dem/engine/thread_shares.h"
 
 #include <cmath>
 
-#include <omp.h>
 
 namespace hotpress::dem
 {
@@ -214,20 +214,13 @@ namespace hotpress::dem
     const bool flowing = diffusion_active_, fading = activation_reached_ < 1.0;
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
-    const auto run     = [&](const std::size_t begin, const std::size_t end) {
+    const auto run     = [&](const std::size_t begin, const std::size_t end, int) {
       bonds(A, C, begin, end);
       if (fading)
         fading_lanes(A, C, begin, end);
     };
-    if (threads_ == 1)
-      run(0, n_pairs);
-    else
-#pragma omp parallel num_threads(threads_)
-      {
-        // each thread its share of the list, the same for both loops
-        const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
-        run(n_pairs * t / T, n_pairs * (t + 1) / T);
-      }
+    // each thread its share of the list, the same for both loops
+    for_thread_shares(threads_, n_pairs, run);
     std::uint64_t done = 0;
     for (const std::uint8_t d : kernel_done_)
       done += d;

@@ -6,6 +6,7 @@
 // bond (docs/model.md §4).
 
 #include "dem/engine/dem_system.h"
+#include "dem/engine/thread_shares.h"
 
 #include <cmath>
 
@@ -22,9 +23,7 @@ namespace hotpress::dem
         const double      E_star = E_star_w_[w], G_star = G_star_w_[w];
         const KelvinVoigt law    = wall_law_[w];
         const DieWalls    W      = walls_;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-        for (std::size_t k = 0; k < C.size(); ++k)
-          {
+        for_each_index(threads_, C.size(), [&](const std::size_t k) {
             const std::uint32_t p    = C.p[k];
             const double        r    = Pp.wall_radius(p); // r0 s: growth does not push into the tooling
             const WallPartner   wall = wall_partner(w, W, Pp.x[p], Pp.y[p], Pp.z[p], r);
@@ -34,7 +33,7 @@ namespace hotpress::dem
                 C.sx[k] = C.sy[k] = C.sz[k] = 0.0;
                 C.fx[k] = C.fy[k] = C.fz[k] = C.tx[k] = C.ty[k] = C.tz[k] = 0.0;
                 C.fn[k] = C.kn[k] = C.ft_axial[k] = 0.0;
-                continue;
+                return;
               }
             const ContactKinematics c = wall_kinematics(
               wall, r, {{Pp.vx[p], Pp.vy[p], Pp.vz[p]}, {Pp.wx[p], Pp.wy[p], Pp.wz[p]}});
@@ -58,7 +57,7 @@ namespace hotpress::dem
             C.fn[k]       = Fn;
             C.kn[k]       = f.k_n;
             C.ft_axial[k] = Ft.z;
-          }
+          });
       }
   }
 
