@@ -255,6 +255,7 @@ namespace hotpress::dem
 
     // state at the last neighbour build
     std::vector<double> x_ref_, y_ref_, z_ref_;
+    std::vector<double> displacement2_; ///< scratch of integrate(): squared displacements since the build [m^2]
     double              scale_ref_ = 1.0;
     DieWalls            walls_ref_;
     double              max_r0_     = 0.0;

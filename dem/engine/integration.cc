@@ -18,68 +18,104 @@ namespace hotpress::dem
     ParticleStore      &Pp = particles_;
     const PairContacts &P  = pairs_;
     const std::size_t   n  = Pp.size();
-    for_each_index(threads_, n, [&](const std::size_t p) {
-        double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-        for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
-          {
-            const std::uint32_t code = incidence_[e];
-            const std::uint32_t k    = code >> 1;
-            // p is i: force f, torque l_i c; p is j: force -f, torque l_j c.
-            // Selected, not branched (the side is unpredictable); x + (-1) f
-            // is x - f exactly, so the sums keep their bits.
-            const bool   is_j = (code & 1u) != 0;
-            const double sgn  = is_j ? -1.0 : 1.0, l = is_j ? P.lj[k] : P.li[k];
-            Fx += sgn * P.fx[k], Fy += sgn * P.fy[k], Fz += sgn * P.fz[k];
-            Tx += l * P.cx[k], Ty += l * P.cy[k], Tz += l * P.cz[k];
-          }
-        for (unsigned w = 0; w < n_walls; ++w)
-          {
-            const std::int32_t slot = wall_slot_[n_walls * p + w];
-            if (slot >= 0)
-              {
-                const WallContacts &C = wall_[w];
-                Fx += C.fx[slot], Fy += C.fy[slot], Fz += C.fz[slot];
-                Tx += C.tx[slot], Ty += C.ty[slot], Tz += C.tz[slot];
-              }
-          }
-        Pp.fx[p] = Fx, Pp.fy[p] = Fy, Pp.fz[p] = Fz;
-        Pp.tx[p] = Tx, Pp.ty[p] = Ty, Pp.tz[p] = Tz;
-      });
+    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, int) {
+      for (std::size_t p = begin; p < end; ++p)
+        {
+          double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+          for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
+            {
+              const std::uint32_t code = incidence_[e];
+              const std::uint32_t k    = code >> 1;
+              // p is i: force f, torque l_i c; p is j: force -f, torque l_j c.
+              // Selected, not branched (the side is unpredictable); x + (-1) f
+              // is x - f exactly, so the sums keep their bits.
+              const bool   is_j = (code & 1u) != 0;
+              const double sgn  = is_j ? -1.0 : 1.0, l = is_j ? P.lj[k] : P.li[k];
+              Fx += sgn * P.fx[k], Fy += sgn * P.fy[k], Fz += sgn * P.fz[k];
+              Tx += l * P.cx[k], Ty += l * P.cy[k], Tz += l * P.cz[k];
+            }
+          for (unsigned w = 0; w < n_walls; ++w)
+            {
+              const std::int32_t slot = wall_slot_[n_walls * p + w];
+              if (slot >= 0)
+                {
+                  const WallContacts &C = wall_[w];
+                  Fx += C.fx[slot], Fy += C.fy[slot], Fz += C.fz[slot];
+                  Tx += C.tx[slot], Ty += C.ty[slot], Tz += C.tz[slot];
+                }
+            }
+          Pp.fx[p] = Fx, Pp.fy[p] = Fy, Pp.fz[p] = Fz;
+          Pp.tx[p] = Tx, Pp.ty[p] = Ty, Pp.tz[p] = Tz;
+        }
+    });
   }
+
+  namespace
+  {
+    /// The update of particles [begin, end) (integrate() below), on arrays
+    /// that do not alias, so that the compiler puts it on vector lanes;
+    /// returns the largest squared displacement since the neighbour build.
+    /// (Each value as the scalar loop rounds it: the same expressions, the
+    /// same contractions.) The squared displacements go to @p d2 and their
+    /// maximum is taken after the loop, in eight running maxima: a maximum
+    /// inside the loop keeps the compiler from vectorising it (without
+    /// -ffinite-math-only) and chains every particle on one compare.
+    double leapfrog(ParticleStore &Pp, const double *__restrict x_ref, const double *__restrict y_ref,
+                    const double *__restrict z_ref, double *__restrict d2, const std::size_t begin,
+                    const std::size_t end, const double dt, const double g, const double decay)
+    {
+      double *__restrict vx = Pp.vx.data(), *__restrict vy = Pp.vy.data(), *__restrict vz = Pp.vz.data();
+      double *__restrict wx = Pp.wx.data(), *__restrict wy = Pp.wy.data(), *__restrict wz = Pp.wz.data();
+      double *__restrict x = Pp.x.data(), *__restrict y = Pp.y.data(), *__restrict z = Pp.z.data();
+      const double *__restrict fx = Pp.fx.data(), *__restrict fy = Pp.fy.data(), *__restrict fz = Pp.fz.data();
+      const double *__restrict tx = Pp.tx.data(), *__restrict ty = Pp.ty.data(), *__restrict tz = Pp.tz.data();
+      const double *__restrict inv_m = Pp.inv_mass.data(), *__restrict inv_I = Pp.inv_inertia.data();
+      // (the background damping: a factor on every velocity, 1 when off)
+      const bool damped = decay < 1.0;
+      const double k    = damped ? decay : 1.0;
+      // (distinct arrays: no dependence between iterations. GCC drops the
+      // __restrict of these locals once the function is inlined, and would
+      // need more run-time alias checks than it makes)
+#pragma GCC ivdep
+      for (std::size_t p = begin; p < end; ++p)
+        {
+          const double im = inv_m[p], iI = inv_I[p];
+          // v(n+1/2) = v(n-1/2) + dt F/m;  x(n+1) = x(n) + dt v(n+1/2)
+          double ux = vx[p] + dt * fx[p] * im, uy = vy[p] + dt * fy[p] * im, uz = vz[p] + dt * (fz[p] * im - g);
+          double ox = wx[p] + dt * tx[p] * iI, oy = wy[p] + dt * ty[p] * iI, oz = wz[p] + dt * tz[p] * iI;
+          if (damped)
+            ux *= k, uy *= k, uz *= k, ox *= k, oy *= k, oz *= k;
+          vx[p] = ux, vy[p] = uy, vz[p] = uz, wx[p] = ox, wy[p] = oy, wz[p] = oz;
+          const double px = x[p] + dt * ux, py = y[p] + dt * uy, pz = z[p] + dt * uz;
+          x[p] = px, y[p] = py, z[p] = pz;
+          const double ddx = px - x_ref[p], ddy = py - y_ref[p], ddz = pz - z_ref[p];
+          d2[p] = ddx * ddx + ddy * ddy + ddz * ddz;
+        }
+      // the largest (exact in any order; a NaN is passed over, as std::max did)
+      double m[8] = {};
+      std::size_t p = begin;
+      for (; p + 8 <= end; p += 8)
+        for (int l = 0; l < 8; ++l)
+          m[l] = m[l] < d2[p + std::size_t(l)] ? d2[p + std::size_t(l)] : m[l];
+      for (; p < end; ++p)
+        m[0] = m[0] < d2[p] ? d2[p] : m[0];
+      double max_d2 = 0.0;
+      for (const double v : m)
+        max_d2 = max_d2 < v ? v : max_d2;
+      return max_d2;
+    }
+  } // namespace
 
   void DemSystem::integrate(const double dt)
   {
-    ParticleStore &Pp = particles_;
-    const std::size_t n = Pp.size();
-    const double g = gravity_;
     const double tau_b = parameters_.integration.background_damping_time;
     const double decay = tau_b > 0.0 ? std::exp(-dt / tau_b) : 1.0; // background damping
     // the largest displacement since the neighbour build, each thread's own, then the largest
     std::vector<double> part_d2(std::size_t(std::max(threads_, 1)), 0.0);
-    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, const int t) {
-      double max_d2 = 0.0;
-      for (std::size_t p = begin; p < end; ++p)
-        {
-          const double im = Pp.inv_mass[p], iI = Pp.inv_inertia[p];
-          // v(n+1/2) = v(n-1/2) + dt F/m;  x(n+1) = x(n) + dt v(n+1/2)
-          Pp.vx[p] += dt * Pp.fx[p] * im;
-          Pp.vy[p] += dt * Pp.fy[p] * im;
-          Pp.vz[p] += dt * (Pp.fz[p] * im - g);
-          Pp.wx[p] += dt * Pp.tx[p] * iI;
-          Pp.wy[p] += dt * Pp.ty[p] * iI;
-          Pp.wz[p] += dt * Pp.tz[p] * iI;
-          if (decay < 1.0)
-            {
-              Pp.vx[p] *= decay, Pp.vy[p] *= decay, Pp.vz[p] *= decay;
-              Pp.wx[p] *= decay, Pp.wy[p] *= decay, Pp.wz[p] *= decay;
-            }
-          Pp.x[p] += dt * Pp.vx[p];
-          Pp.y[p] += dt * Pp.vy[p];
-          Pp.z[p] += dt * Pp.vz[p];
-          const double ddx = Pp.x[p] - x_ref_[p], ddy = Pp.y[p] - y_ref_[p], ddz = Pp.z[p] - z_ref_[p];
-          max_d2 = std::max(max_d2, ddx * ddx + ddy * ddy + ddz * ddz);
-        }
-      part_d2[t] = max_d2;
+    displacement2_.resize(particles_.size());
+    for_thread_shares(threads_, particles_.size(), [&](const std::size_t begin, const std::size_t end, const int t) {
+      part_d2[std::size_t(t)] = leapfrog(particles_, x_ref_.data(), y_ref_.data(), z_ref_.data(), displacement2_.data(),
+                                         begin, end, dt, gravity_, decay);
     });
     max_disp2_ = *std::max_element(part_d2.begin(), part_d2.end());
   }

@@ -27,6 +27,7 @@ namespace hotpress::dem
     {
       int                        nx = 1, ny = 1, nz = 1;
       double                     h = 0.0, skin = 0.0;
+      double                     x0 = 0.0, y0 = 0.0, z0 = 0.0; ///< the grid's lower corner [m]
       std::vector<int>           cx, cy, cz;
       std::vector<std::uint32_t> start, items;
     };
@@ -50,10 +51,23 @@ namespace hotpress::dem
       for (std::size_t a = a0; a < a1; ++a)
         {
           const double ra = Rr[a], xa = X[a], ya = Y[a], za = Z[a];
-          const int    m  = int(std::ceil((2.0 * ra + Skin) / H));
-          for (int kz = std::max(0, Cz[a] - m); kz <= std::min(Nz - 1, Cz[a] + m); ++kz)
-            for (int ky = std::max(0, Cy[a] - m); ky <= std::min(Ny - 1, Cy[a] + m); ++ky)
-              for (int kx = std::max(0, Cx[a] - m); kx <= std::min(Nx - 1, Cx[a] + m); ++kx)
+          // the cells the ball of radius 2 r_a + skin about a reaches (the
+          // largest cut-off of a pair a owns), not a cube of whole cells
+          // about a's cell: 8 instead of 27 cells for a particle whose reach
+          // is below the cell edge, the same pairs
+          const double reach = 2.0 * ra + Skin;
+          const auto   lo = [&](const double x, const double x0, const int c) {
+            return std::max(0, std::min(c, int(std::floor((x - reach - x0) / H))));
+          };
+          const auto hi = [&](const double x, const double x0, const int c, const int N) {
+            return std::max(c, std::min(N - 1, int(std::floor((x + reach - x0) / H))));
+          };
+          const int z0 = lo(za, g.z0, Cz[a]), z1 = hi(za, g.z0, Cz[a], Nz);
+          const int y0 = lo(ya, g.y0, Cy[a]), y1 = hi(ya, g.y0, Cy[a], Ny);
+          const int x0 = lo(xa, g.x0, Cx[a]), x1 = hi(xa, g.x0, Cx[a], Nx);
+          for (int kz = z0; kz <= z1; ++kz)
+            for (int ky = y0; ky <= y1; ++ky)
+              for (int kx = x0; kx <= x1; ++kx)
                 {
                   const std::size_t   c  = (std::size_t(kz) * Ny + ky) * Nx + kx;
                   const std::uint32_t e0 = St[c], e1 = St[c + 1];
@@ -129,6 +143,7 @@ namespace hotpress::dem
 
       CellGrid g;
       g.nx = nx, g.ny = ny, g.nz = nz, g.h = h, g.skin = skin;
+      g.x0 = xmin, g.y0 = ymin, g.z0 = zmin;
       std::vector<int>            cell_of(n);
       std::vector<std::uint32_t> &start = g.start, &items = g.items;
       start.assign(n_cells + 1, 0), items.resize(n);
