@@ -79,24 +79,27 @@ namespace hotpress::dem
     lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
     // 1. each bond's lens at the distance of its viscous overlap, the mass
     //    share of particle i, the parts of the spheres' surfaces inside the other
-    for_each_index(threads_, m, [&](const std::size_t k) {
-        const std::uint32_t i = C.i[k], j = C.j[k];
-        const double        ri = P.r[i], rj = P.r[j];
-        const double        dv = (C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0
-                                   ? ri + rj - C.maxwell.delta_v[k] * s
-                                   : 0.0;
-        if (!(dv > 0.0))
-          {
-            lens_volume_[k] = lens_share_i_[k] = lens_area_i_[k] = lens_area_j_[k] = 0.0;
-            return;
-          }
-        const Lens   L  = lens(ri, rj, dv);
-        const double mi = P.r0[i] * P.r0[i] * P.r0[i], mj = P.r0[j] * P.r0[j] * P.r0[j];
-        lens_volume_[k]  = L.volume();
-        lens_share_i_[k] = mi / (mi + mj);
-        lens_area_i_[k]  = 2.0 * M_PI * ri * L.h_i;
-        lens_area_j_[k]  = 2.0 * M_PI * rj * L.h_j;
-      });
+    for_thread_shares(threads_, m, [&](const std::size_t begin, const std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = C.i[k], j = C.j[k];
+          const double        ri = P.r[i], rj = P.r[j];
+          const double        dv = (C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0
+                                     ? ri + rj - C.maxwell.delta_v[k] * s
+                                     : 0.0;
+          if (!(dv > 0.0))
+            {
+              lens_volume_[k] = lens_share_i_[k] = lens_area_i_[k] = lens_area_j_[k] = 0.0;
+              continue;
+            }
+          const Lens   L  = lens(ri, rj, dv);
+          const double mi = P.r0[i] * P.r0[i] * P.r0[i], mj = P.r0[j] * P.r0[j] * P.r0[j];
+          lens_volume_[k]  = L.volume();
+          lens_share_i_[k] = mi / (mi + mj);
+          lens_area_i_[k]  = 2.0 * M_PI * ri * L.h_i;
+          lens_area_j_[k]  = 2.0 * M_PI * rj * L.h_j;
+        }
+    });
     // 2. each particle's share of its lenses, its derivative and its surface
     //    inside its neighbours, and one Newton step of its radius (Jacobi)
     // (each thread's flags and largest growth, then combined)
@@ -154,22 +157,25 @@ namespace hotpress::dem
     // 3. the growth is geometric: into the viscous and largest overlaps of the
     //    bonds (at T0), R* of every contact follows the radii
     const double inv_s = 1.0 / s;
-    for_each_index(threads_, m, [&](const std::size_t k) {
-        const std::uint32_t i = C.i[k], j = C.j[k];
-        const double        g = grown_[i] + grown_[j];
-        if (g != 0.0)
-          {
-            if (C.flags[k] & lost_volume)
-              {
-                C.maxwell.delta_v[k] += g * inv_s;
-                C.maxwell.delta_max[k] += g * inv_s;
-              }
-            C.sqrt_R0[k] = P.sqrt_reference_reduced_radius(i, j);
-          }
-        if (any_exhausted && (exhausted_[i] || exhausted_[j]) &&
-            (C.flags[k] & PairContacts::bonded) && C.maxwell.capped[k] == 0.0)
-          C.maxwell.capped[k] = 1.0; // no free surface left: sintering of this bond ends
-      });
+    for_thread_shares(threads_, m, [&](const std::size_t begin, const std::size_t end, int) {
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = C.i[k], j = C.j[k];
+          const double        g = grown_[i] + grown_[j];
+          if (g != 0.0)
+            {
+              if (C.flags[k] & lost_volume)
+                {
+                  C.maxwell.delta_v[k] += g * inv_s;
+                  C.maxwell.delta_max[k] += g * inv_s;
+                }
+              C.sqrt_R0[k] = P.sqrt_reference_reduced_radius(i, j);
+            }
+          if (any_exhausted && (exhausted_[i] || exhausted_[j]) &&
+              (C.flags[k] & PairContacts::bonded) && C.maxwell.capped[k] == 0.0)
+            C.maxwell.capped[k] = 1.0; // no free surface left: sintering of this bond ends
+        }
+    });
     for (std::size_t p = 0; p < n; ++p)
       counters_.surfaces_exhausted += exhausted_[p];
     growth_dr_ += max_dr;

@@ -7,7 +7,10 @@
 // 5-6 regions a step, 3-4 % of a one-thread process run), so a one-thread
 // run never enters one. The loops that use it compute every item on its own
 // (or reduce exactly: integer counts, maxima), so the results do not depend
-// on the shares.
+// on the shares. The callers write their loop over [begin, end) inside the
+// range: a per-item callable would be a call per item where the compiler
+// does not inline it (it did not, for the wall contacts: 20 against 15 us a
+// step).
 
 #include <cstddef>
 
@@ -30,15 +33,5 @@ namespace hotpress::dem
       const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
       range(n * t / T, n * (t + 1) / T, int(t));
     }
-  }
-
-  /// Calls body(k) for every k in [0, n), over @p threads as above.
-  template <class Body>
-  void for_each_index(const int threads, const std::size_t n, const Body &body)
-  {
-    for_thread_shares(threads, n, [&](const std::size_t begin, const std::size_t end, int) {
-      for (std::size_t k = begin; k < end; ++k)
-        body(k);
-    });
   }
 } // namespace hotpress::dem

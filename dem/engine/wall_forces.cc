@@ -23,41 +23,44 @@ namespace hotpress::dem
         const double      E_star = E_star_w_[w], G_star = G_star_w_[w];
         const KelvinVoigt law    = wall_law_[w];
         const DieWalls    W      = walls_;
-        for_each_index(threads_, C.size(), [&](const std::size_t k) {
-            const std::uint32_t p    = C.p[k];
-            const double        r    = Pp.wall_radius(p); // r0 s: growth does not push into the tooling
-            const WallPartner   wall = wall_partner(w, W, Pp.x[p], Pp.y[p], Pp.z[p], r);
-            if (!(wall.delta > 0.0))
-              {
-                C.touching[k] = 0;
-                C.sx[k] = C.sy[k] = C.sz[k] = 0.0;
-                C.fx[k] = C.fy[k] = C.fz[k] = C.tx[k] = C.ty[k] = C.tz[k] = 0.0;
-                C.fn[k] = C.kn[k] = C.ft_axial[k] = 0.0;
-                return;
-              }
-            const ContactKinematics c = wall_kinematics(
-              wall, r, {{Pp.vx[p], Pp.vy[p], Pp.vz[p]}, {Pp.wx[p], Pp.wy[p], Pp.wz[p]}});
-            // the wall is partner j with infinite radius and mass: R* = r, m* = m
-            const double m_star = 1.0 / Pp.inv_mass[p];
-            const double a_H    = HertzNormal::contact_radius(r, c.delta); // sqrt(R* delta)
-            Vec3d        spring{C.sx[k], C.sy[k], C.sz[k]};
-            const KelvinVoigt::Force f =
-              law.force(c, c.delta, a_H, {E_star, G_star, m_star}, spring, dt);
-            const double nx = c.n.x, ny = c.n.y, nz = c.n.z, l = c.l_i;
-            const double Fn = f.normal;
-            const Vec3d  Ft = f.tangential;
-            C.sx[k] = spring.x, C.sy[k] = spring.y, C.sz[k] = spring.z;
-            C.touching[k] = 1;
-            C.fx[k]       = -Fn * nx + Ft.x;
-            C.fy[k]       = -Fn * ny + Ft.y;
-            C.fz[k]       = -Fn * nz + Ft.z;
-            C.tx[k]       = l * (ny * Ft.z - nz * Ft.y); // l_i n x F_t
-            C.ty[k]       = l * (nz * Ft.x - nx * Ft.z);
-            C.tz[k]       = l * (nx * Ft.y - ny * Ft.x);
-            C.fn[k]       = Fn;
-            C.kn[k]       = f.k_n;
-            C.ft_axial[k] = Ft.z;
-          });
+        for_thread_shares(threads_, C.size(), [&](const std::size_t begin, const std::size_t end, int) {
+          for (std::size_t k = begin; k < end; ++k)
+            {
+              const std::uint32_t p    = C.p[k];
+              const double        r    = Pp.wall_radius(p); // r0 s: growth does not push into the tooling
+              const WallPartner   wall = wall_partner(w, W, Pp.x[p], Pp.y[p], Pp.z[p], r);
+              if (!(wall.delta > 0.0))
+                {
+                  C.touching[k] = 0;
+                  C.sx[k] = C.sy[k] = C.sz[k] = 0.0;
+                  C.fx[k] = C.fy[k] = C.fz[k] = C.tx[k] = C.ty[k] = C.tz[k] = 0.0;
+                  C.fn[k] = C.kn[k] = C.ft_axial[k] = 0.0;
+                  continue;
+                }
+              const ContactKinematics c = wall_kinematics(
+                wall, r, {{Pp.vx[p], Pp.vy[p], Pp.vz[p]}, {Pp.wx[p], Pp.wy[p], Pp.wz[p]}});
+              // the wall is partner j with infinite radius and mass: R* = r, m* = m
+              const double m_star = 1.0 / Pp.inv_mass[p];
+              const double a_H    = HertzNormal::contact_radius(r, c.delta); // sqrt(R* delta)
+              Vec3d        spring{C.sx[k], C.sy[k], C.sz[k]};
+              const KelvinVoigt::Force f =
+                law.force(c, c.delta, a_H, {E_star, G_star, m_star}, spring, dt);
+              const double nx = c.n.x, ny = c.n.y, nz = c.n.z, l = c.l_i;
+              const double Fn = f.normal;
+              const Vec3d  Ft = f.tangential;
+              C.sx[k] = spring.x, C.sy[k] = spring.y, C.sz[k] = spring.z;
+              C.touching[k] = 1;
+              C.fx[k]       = -Fn * nx + Ft.x;
+              C.fy[k]       = -Fn * ny + Ft.y;
+              C.fz[k]       = -Fn * nz + Ft.z;
+              C.tx[k]       = l * (ny * Ft.z - nz * Ft.y); // l_i n x F_t
+              C.ty[k]       = l * (nz * Ft.x - nx * Ft.z);
+              C.tz[k]       = l * (nx * Ft.y - ny * Ft.x);
+              C.fn[k]       = Fn;
+              C.kn[k]       = f.k_n;
+              C.ft_axial[k] = Ft.z;
+            }
+        });
       }
   }
 
