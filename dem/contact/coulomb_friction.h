@@ -64,7 +64,8 @@ namespace hotpress::dem
       const Vec3d p = rotate_into_tangent_plane(s, n);
       s             = {p.x + vt.x * dt, p.y + vt.y * dt, p.z + vt.z * dt};
 
-      const double c_t = 2.0 * xi_t_ * std::sqrt(m_star * k_t);
+      // (no square root without tangential damping, the default: 0 either way)
+      const double c_t = xi_t_ > 0.0 ? 2.0 * xi_t_ * std::sqrt(m_star * k_t) : 0.0;
       Vec3d F = {-k_t * s.x - c_t * vt.x, -k_t * s.y - c_t * vt.y, -k_t * s.z - c_t * vt.z};
       const double F2  = F.x * F.x + F.y * F.y + F.z * F.z;
       const double cap = mu_ * Fn;

@@ -119,18 +119,36 @@ namespace hotpress::dem
       const auto   &gt = gl8();
       const auto   &gu = gl4();
       const double  tm = 0.5 * (t0 + r), th = 0.5 * (r - t0);
+      // a ring of radius rr about c reaches rr sqrt(1 - e_z^2) up and down
+      // and at most rr sideways: wholly inside or outside the core by more
+      // than a margin far above the rounding of its points, its 16 points
+      // count 16 or 0 without being evaluated (the same counts)
+      const double  z_reach = std::sqrt(std::max(0.0, 1.0 - e[2] * e[2]));
+      const double  margin  = 1e-9 * (std::fabs(s[2]) + std::hypot(s[0], s[1]) + core.radius + r);
       double        sum = 0.0;
       for (int a = 0; a < 8; ++a)
         {
           const double t   = tm + th * gt.x[a];
           const double rho2 = std::max(0.0, r * r - t * t);
           const double wt  = th * gt.w[a] * M_PI * rho2; // slice volume weight
+          const double ctr[3] = {s[0] + e[0] * t, s[1] + e[1] * t, s[2] + e[2] * t}; // the slice's centre
+          const double rc     = std::sqrt(ctr[0] * ctr[0] + ctr[1] * ctr[1]);
           for (int b = 0; b < 4; ++b)
             {
               // area fraction q in [0, 1]: radius rho sqrt(q), uniform in area
               const double q  = 0.5 * (1.0 + gu.x[b]);
               const double wq = 0.5 * gu.w[b];
               const double rr = std::sqrt(rho2 * q);
+              const double dz = rr * z_reach;
+              const bool all_in = rc + rr + margin <= core.radius && ctr[2] - dz - margin >= core.z_min &&
+                                  ctr[2] + dz + margin <= core.z_max;
+              const bool all_out = rc - rr - margin >= core.radius || ctr[2] + dz + margin <= core.z_min ||
+                                   ctr[2] - dz - margin >= core.z_max;
+              if (all_in || all_out)
+                {
+                  sum += wt * wq / n_theta * (all_in ? n_theta : 0);
+                  continue;
+                }
               // the points of the ring inside the core, counted (a loop the
               // compiler vectorises), then weighted
               int hits = 0;
@@ -189,18 +207,21 @@ namespace hotpress::dem
     if (d + r <= R)
       return full(za, zb);
     // pieces between the heights where the slice circle touches the core circle
-    std::vector<double> cuts{za, zb};
+    std::array<double, 6> cuts{za, zb};
+    std::size_t           n_cuts = 2;
     for (const double rho : {std::fabs(R - d), R + d})
       if (rho < r)
         {
           const double u = std::sqrt(r * r - rho * rho);
           for (const double t : {z - u, z + u})
             if (t > za && t < zb)
-              cuts.push_back(t);
+              cuts[n_cuts++] = t;
         }
-    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t k = 1; k < n_cuts; ++k) // (insertion: at most six; the order std::sort gave)
+      for (std::size_t l = k; l > 0 && cuts[l] < cuts[l - 1]; --l)
+        std::swap(cuts[l], cuts[l - 1]);
     double v = 0.0;
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+    for (std::size_t k = 0; k + 1 < n_cuts; ++k)
       v += integrate12(cuts[k], cuts[k + 1], [&](const double t) {
         const double rho = std::sqrt(std::max(0.0, r * r - (t - z) * (t - z)));
         return circle_intersection_area(R, rho, d);

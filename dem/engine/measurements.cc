@@ -136,10 +136,11 @@ namespace hotpress::dem
         for (const double v : neck_ratios)
           sum += v;
         m.mean_neck_ratio = sum / double(neck_ratios.size());
-        std::sort(neck_ratios.begin(), neck_ratios.end());
+        // the quantiles by selection (the values a sort would put there)
         auto q = [&](double f) {
-          return neck_ratios[std::min(neck_ratios.size() - 1,
-                                      std::size_t(f * double(neck_ratios.size())))];
+          const auto k = std::ptrdiff_t(std::min(neck_ratios.size() - 1, std::size_t(f * double(neck_ratios.size()))));
+          std::nth_element(neck_ratios.begin(), neck_ratios.begin() + k, neck_ratios.end());
+          return neck_ratios[std::size_t(k)];
         };
         m.neck_ratio_p10 = q(0.1), m.neck_ratio_p50 = q(0.5), m.neck_ratio_p90 = q(0.9);
       }
