@@ -45,7 +45,8 @@ namespace hotpress::run
   // 3: particle radius growth (mass conservation), MaxwellState::neck_law,
   //    smooth activation and growth in the DEM state.
   // 5: the Maxwell history as arrays (dem::MaxwellStore).
-  constexpr std::uint32_t checkpoint_format_version = 5;
+  // 6: the equal-period mass scaling state (DemSystem::State::period_radius).
+  constexpr std::uint32_t checkpoint_format_version = 6;
 
   class CheckpointWriter
   {

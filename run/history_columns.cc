@@ -90,6 +90,8 @@ namespace hotpress::run
       c.push_back({"kinetic_elastic_ratio", [m](const Source &s) { return num(m(s).energy_ratio); }});
       c.push_back({"time_step_s", [](const Source &s) { return num(s.loop.dt); }});
       c.push_back({"mass_scaling", [](const Source &s) { return num(s.dem->mass_scaling()); }});
+      // 1 while the equal-period mass scaling is on (docs/model.md section 6.6)
+      c.push_back({"equal_period", [](const Source &s) { return std::string(s.dem->equal_period() ? "1" : "0"); }});
       c.push_back({"steps", [](const Source &s) { return std::to_string(s.loop.steps); }});
       c.push_back({"wall_time_s", [](const Source &s) { return num(s.wall_time); }});
       if (content.two_particles)

@@ -137,6 +137,7 @@ namespace hotpress::run
     p.sintering.enabled  = scene_.can_sinter(); // no sintering state unless it can occur
     dem_ = std::make_unique<dem::DemSystem>(specimen, scene_.powder.material, p);
     dem_->set_temperature(schedule_.temperature(0.0));
+    update_equal_period(); // (off from the start in a scene that begins above T_act)
     // the generated pack settled with gravity; a process run has none
     // (docs/model.md sections 2 (specimen generation) and 6 (gravity))
     dem_->set_gravity(0.0);

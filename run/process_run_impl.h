@@ -70,6 +70,10 @@ namespace hotpress::run
     void     setup_particles();
     void     start_loading();
     void     update_slow_flow_mass_scaling();
+    /// 'equal-period mass scaling = below activation': on while no contact
+    /// can flow, off from the last update before the activation temperature
+    /// (docs/model.md section 6.6). Updated with the time step.
+    void     update_equal_period();
     void     finish_summary();
     Snapshot snapshot() const;
     void     restore(const Snapshot &sn);

@@ -136,6 +136,7 @@ namespace hotpress::run
         if (L.steps % dt_every == 0)
           {
             update_slow_flow_mass_scaling();
+            update_equal_period();
             L.dt = s.stable_time_step();
           }
         // 8. outputs and checks
@@ -265,6 +266,19 @@ namespace hotpress::run
     // in steps of at least 2 % (each switch keeps the momenta)
     if (beta > 1.02 * dem_->mass_scaling() || beta < dem_->mass_scaling() / 1.02)
       dem_->set_mass_scaling(beta);
+  }
+
+  void ProcessRun::update_equal_period()
+  {
+    const auto &in = scene_.dem.dem.integration;
+    if (in.equal_period_mass_scaling != dem::IntegrationParameters::EqualPeriod::frozen)
+      return;
+    // frozen: no diffusion now, and the temperature stays below T_act until
+    // the next update (the same look-ahead as the activation's guard)
+    const double T_next = schedule_.temperature(s_.loop.t + in.time_step_interval * s_.loop.dt);
+    const bool   frozen = !(dem_->effective_diffusivity() > 0.0) &&
+                        !(dem_->effective_diffusivity_at(T_next) > 0.0);
+    dem_->set_equal_period(frozen);
   }
 
   /// Cheap checks every few steps: non-finite state, particles escaping.

@@ -57,6 +57,17 @@ namespace hotpress::scene
           "a_max = rbar sin(Psi/2), rbar = 2 r_i r_j/(r_i + r_j) (the reference's rule)"}}};
       return c;
     }
+
+    using EqualPeriod = dem::IntegrationParameters::EqualPeriod;
+    const P::Choices<EqualPeriod> &equal_period_choices()
+    {
+      static const P::Choices<EqualPeriod> c{
+        {{"off", EqualPeriod::off, "never"},
+         {"below activation", EqualPeriod::frozen,
+          "while no contact can flow: loading, heating and cooling below the activation temperature, unloading"},
+         {"on", EqualPeriod::on, "always"}}};
+      return c;
+    }
   } // namespace
 
   // ---------------------------------------------------------------- Powder
@@ -213,10 +224,10 @@ namespace hotpress::scene
                       "true: the slow-flow beta is also at most beta0 (D_ref/D_eff)^2 (the criterion of 2026-12-18);\n"
                       "false: the kinetic/elastic guard alone, so beta rises in the hold once the bonds have\n"
                       "stopped flowing (docs/model.md section 6.6).");
-    prm.declare_entry("equal-period mass scaling", "false", Bool(),
+    P::declare_choice(prm, "equal-period mass scaling", "below activation", equal_period_choices(),
                       "On top of beta, particles smaller than the specimen's median radius r_m get their masses\n"
                       "scaled by (r_m/r)^2, so that their contact periods are about those of the median particle\n"
-                      "and the smallest no longer set the time step (docs/model.md section 6.6).");
+                      "and the smallest no longer set the time step (docs/model.md section 6.6):");
     prm.declare_entry("load hold mass scaling", "true", Bool(),
                       "In the load hold (after the loading ramp, before heating) beta rises from 'loading mass\n"
                       "scaling' towards 'mass scaling' while the packing rests: the slow-flow guard with half the\n"
@@ -284,7 +295,7 @@ namespace hotpress::scene
     i.slow_flow_mass_scaling_cap = pt.number("slow-flow mass scaling cap");
     i.slow_flow_diffusivity_bound = pt.flag("slow-flow diffusivity bound");
     i.activation_mass_scaling_floor = pt.number("activation mass scaling floor");
-    i.equal_period_mass_scaling     = pt.flag("equal-period mass scaling");
+    i.equal_period_mass_scaling     = equal_period_choices().parse(pt.text("equal-period mass scaling"));
     i.load_hold_mass_scaling        = pt.flag("load hold mass scaling");
     i.vector_kernel                 = pt.flag("vector bond kernel");
     i.safety_factor           = pt.number("safety factor");

@@ -82,7 +82,16 @@ namespace hotpress::dem
     /// reference radius r0 below the specimen's median r_m has its scaled mass
     /// multiplied by (r_m / r0)^2 more, so that its contact periods are about
     /// those of the median particle and the smallest no longer set the step.
-    bool     equal_period_mass_scaling = false;
+    /// off: never; on: always; frozen: on from the start, and in a process
+    /// run only while no contact can flow (below the activation temperature:
+    /// loading, heating and cooling below it, unloading).
+    enum class EqualPeriod
+    {
+      off,
+      frozen,
+      on
+    };
+    EqualPeriod equal_period_mass_scaling = EqualPeriod::off;
     /// In the load hold of a process run (after the loading ramp) beta may
     /// rise from loading_mass_scaling towards mass_scaling while the packing
     /// rests, under the kinetic/elastic guard of the slow-flow mass scaling

@@ -108,13 +108,16 @@ namespace hotpress::dem
     }
     max_r0_ = *std::max_element(particles_.r0.begin(), particles_.r0.end());
     min_r0_ = *std::min_element(particles_.r0.begin(), particles_.r0.end());
-    if (parameters_.integration.equal_period_mass_scaling)
+    {
+      std::vector<double> r = particles_.r0;
+      std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+      median_r0_ = r[r.size() / 2];
+    }
+    if (parameters_.integration.equal_period_mass_scaling != IntegrationParameters::EqualPeriod::off)
       {
-        std::vector<double> r = particles_.r0;
-        std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
-        period_radius_ = r[r.size() / 2];
+        period_radius_ = median_r0_;
         for (std::size_t p = 0; p < particles_.size(); ++p)
-          particles_.set_scaled_inertia(p, parameters_.integration.mass_scaling, period_factor(p));
+          particles_.set_scaled_inertia(p, parameters_.integration.mass_scaling, period_factor(p, period_radius_));
       }
     max_inv_mass_ = *std::max_element(particles_.inv_mass.begin(), particles_.inv_mass.end());
     mass_scaling_ = parameters_.integration.mass_scaling;
@@ -269,11 +272,11 @@ namespace hotpress::dem
     ++counters_.steps;
   }
 
-  double DemSystem::period_factor(const std::size_t p) const
+  double DemSystem::period_factor(const std::size_t p, const double period_radius) const
   {
-    if (!(period_radius_ > 0.0))
+    if (!(period_radius > 0.0))
       return 1.0;
-    const double q = period_radius_ / particles_.r0[p];
+    const double q = period_radius / particles_.r0[p];
     return std::max(1.0, q * q);
   }
 
@@ -282,22 +285,35 @@ namespace hotpress::dem
     if (!(beta >= 1.0) || !std::isfinite(beta))
       throw std::invalid_argument("DemSystem::set_mass_scaling: beta = " + std::to_string(beta) +
                                   " must be >= 1 and finite");
-    if (beta == mass_scaling_)
-      return;
+    if (beta != mass_scaling_)
+      set_masses(beta, period_radius_);
+  }
+
+  void DemSystem::set_equal_period(const bool on)
+  {
+    if (on != equal_period())
+      set_masses(mass_scaling_, on ? median_r0_ : 0.0);
+  }
+
+  void DemSystem::set_masses(const double beta, const double period_radius)
+  {
     ParticleStore &P = particles_;
-    // heavier: momenta kept (v' = v beta_old / beta); lighter: velocities
-    // kept. Either way the switch never adds kinetic energy.
-    const double   k = std::min(1.0, mass_scaling_ / beta);
+    // heavier: momenta kept (v' = v m_old / m_new); lighter: velocities
+    // kept. Either way the switch never adds kinetic energy. (With the
+    // equal-period factor unchanged its ratio is exactly 1.)
+    const double b = std::min(1.0, mass_scaling_ / beta);
     for (std::size_t p = 0; p < P.size(); ++p)
       {
-        P.set_scaled_inertia(p, beta, period_factor(p));
+        const double f_old = period_factor(p, period_radius_), f_new = period_factor(p, period_radius);
+        const double k     = f_old == f_new ? b : std::min(1.0, (mass_scaling_ * f_old) / (beta * f_new));
+        P.set_scaled_inertia(p, beta, f_new);
         P.vx[p] *= k, P.vy[p] *= k, P.vz[p] *= k;
         P.wx[p] *= k, P.wy[p] *= k, P.wz[p] *= k;
       }
     for (std::size_t c = 0; c < pairs_.i.size(); ++c)
       pairs_.m_star[c] = P.pair_effective_mass(pairs_.i[c], pairs_.j[c]);
     max_inv_mass_ = *std::max_element(P.inv_mass.begin(), P.inv_mass.end());
-    mass_scaling_ = beta;
+    mass_scaling_ = beta, period_radius_ = period_radius;
   }
 
   WallReactions DemSystem::reactions_at_rest()

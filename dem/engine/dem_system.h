@@ -157,6 +157,13 @@ namespace hotpress::dem
     /// sqrt(beta): ask stable_time_step() again (docs/model.md section 6).
     void   set_mass_scaling(double beta);
     double mass_scaling() const { return mass_scaling_; }
+    /// Turns the equal-period mass scaling (docs/model.md section 6.6) on or
+    /// off: the particles below the median radius r_m get (r_m/r0)^2 more
+    /// mass and moment of inertia, or lose it; each particle made heavier
+    /// keeps its momentum, made lighter its velocity (no kinetic energy is
+    /// added). Ask stable_time_step() again.
+    void set_equal_period(bool on);
+    bool equal_period() const { return period_radius_ > 0.0; }
     /// The wall reactions of the current state without advancing it (the
     /// forces of a zero-length step; every state is left as it was).
     WallReactions reactions_at_rest();
@@ -193,14 +200,14 @@ namespace hotpress::dem
       bool   must_rebuild = true;
       double temperature = 0.0, time = 0.0, gravity = 0.0;
       double background_damping_time = 0.0;
-      double mass_scaling = 1.0;
+      double mass_scaling = 1.0, period_radius = 0.0;
       /// Every member (save/restore and checkpoints use this one list).
       auto tie()
       {
         return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
                         counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
                         growth_dr, activation_reached, must_rebuild, time, gravity,
-                        background_damping_time, temperature, mass_scaling);
+                        background_damping_time, temperature, mass_scaling, period_radius);
       }
     };
     /// The solid volume of the particles as the mass conservation counts it:
@@ -260,9 +267,15 @@ namespace hotpress::dem
     DieWalls            walls_ref_;
     double              max_r0_     = 0.0;
     double              min_r0_     = 0.0;
-    double              period_radius_ = 0.0; ///< r_m of the equal-period mass scaling; 0: off [m]
-    /// The equal-period factor of particle p, max(1, (r_m/r0)^2) (1 when off).
-    double period_factor(std::size_t p) const;
+    double              median_r0_  = 0.0; ///< the specimen's median reference radius r_m [m]
+    double              period_radius_ = 0.0; ///< r_m while the equal-period mass scaling is on; 0: off [m] (state)
+    /// The equal-period factor of particle p, max(1, (r_m/r0)^2) with r_m =
+    /// @p period_radius (1 when 0).
+    double period_factor(std::size_t p, double period_radius) const;
+    /// Masses and moments of inertia for beta and the equal-period radius
+    /// (0: off); momenta kept where a particle gets heavier, velocities where
+    /// it gets lighter.
+    void   set_masses(double beta, double period_radius);
     double              max_inv_mass_ = 0.0; ///< follows mass_scaling_
     double              mass_scaling_ = 1.0;  ///< beta now (state)
     double              max_disp2_  = 0.0; ///< since the last build, from the integrator

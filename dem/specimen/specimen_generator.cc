@@ -139,6 +139,11 @@ namespace hotpress::dem
     p.die_wall.friction         = g.pouring_friction;
     p.punch.friction            = g.pouring_friction;
     p.integration.floor_coordination = INFINITY; // free flight: the time-step floor always applies
+    // the settling force acts on the scaled masses: the equal-period factor of
+    // a process run's frozen stages ('below activation') would change the
+    // pouring, so only 'on' applies here
+    if (p.integration.equal_period_mass_scaling == IntegrationParameters::EqualPeriod::frozen)
+      p.integration.equal_period_mass_scaling = IntegrationParameters::EqualPeriod::off;
     DemSystem s(cloud, material, p);
     // body force giving the settling stress at the bottom of a packing at
     // the expected poured density ~0.65 (acts on scaled masses)

@@ -236,10 +236,16 @@ TEST(Coupled, WithoutLoadTheBoreAndTheParticlesFollowTheirThermalExpansion)
       const double T = units::celsius_to_kelvin(row.at("temperature_C"));
       if (T < scene.process.schedule.room_temperature + 5.0)
         continue; // before heating: the relaxing poured packing still loads the die
-      // the interface strain at the row's time, interpolated between exchanges
+      // the interface strain at the row's time, interpolated between
+      // exchanges: the free strain, plus the bore's elastic response to the
+      // light touch of the unloaded packing, which drifts (kinetic/elastic
+      // ~1e2) and presses on the bore by a few kPa: (1 + nu) sigma / E for a
+      // bore far smaller than the die (Lame), twice for the row's stress
+      // against the load of the exchanges it lies between
+      const double touch = 2.0 * (1.0 + g.nu(T)) * std::fabs(row.at("die_radial_stress_MPa")) * 1e6 / g.E(T);
       EXPECT_NEAR(row.at("bore_radial_strain"), graphite_free_strain(g, T),
-                  1e-3 * std::fabs(graphite_free_strain(g, T)) + 1e-7)
-        << "at T = " << T << " K";
+                  1e-3 * std::fabs(graphite_free_strain(g, T)) + 1e-7 + touch)
+        << "at T = " << T << " K, die radial stress " << row.at("die_radial_stress_MPa") << " MPa";
       // (the row follows the step that used T one step (~0.02 K) earlier)
       EXPECT_NEAR(row.at("particle_radius_scale"), mat.radius_scale(T), 1e-6);
       max_bore      = std::max(max_bore, row.at("bore_radial_strain"));

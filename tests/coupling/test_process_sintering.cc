@@ -147,6 +147,45 @@ TEST(Process, SlowFlowGuardLetsBetaRiseInTheHoldOnceThePackingRests)
   EXPECT_NEAR(h.rho.back(), ref.rho.back(), 2e-3);
 }
 
+TEST(Process, EqualPeriodMassScalingHoldsWhileNoContactCanFlow)
+{
+  // docs/model.md section 6.6: 'below activation' (the default) scales the
+  // small particles' masses in the loading and while heating below T_act
+  // (683 degC) and gives them their own masses before the bonds can flow;
+  // the loaded packing is the same within 1e-3 in fewer steps
+  const std::vector<std::string> common = {"Process/heating rate [degC/min]=200", "Run/stop time [min]=9"};
+  std::vector<std::string>       off    = common;
+  off.push_back("Time integration/equal-period mass scaling=off");
+  const History h   = run_case("equal_period_below_activation", common);
+  const History ref = run_case("equal_period_off", off);
+  const auto    on = h.table.numeric_column("equal_period"), on_ref = ref.table.numeric_column("equal_period");
+  std::size_t   loading_rows = 0, flowing_rows = 0, end_of_loading = 0;
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    {
+      if (h.stage[k] == "loading")
+        {
+          ++loading_rows, end_of_loading = k;
+          EXPECT_EQ(on[k], 1.0) << "on while loading, row " << k;
+        }
+      if (h.T[k] >= 683.0)
+        {
+          ++flowing_rows;
+          EXPECT_EQ(on[k], 0.0) << "off above T_act, row " << k << " at " << h.T[k] << " degC";
+        }
+    }
+  for (const double v : on_ref)
+    EXPECT_EQ(v, 0.0);
+  const auto steps = h.table.numeric_column("steps"), steps_ref = ref.table.numeric_column("steps");
+  std::printf("[process] equal-period below activation: %zu loading rows on, %zu rows above T_act off; "
+              "density at the end of loading %.5f against %.5f, %.0f steps against %.0f by 9 min\n",
+              loading_rows, flowing_rows, h.rho[end_of_loading], ref.rho[end_of_loading], steps.back(),
+              steps_ref.back());
+  ASSERT_GT(loading_rows, 3u);
+  ASSERT_GT(flowing_rows, 1u);
+  EXPECT_NEAR(h.rho[end_of_loading], ref.rho[end_of_loading], 1e-3);
+  EXPECT_LT(steps.back(), 0.85 * steps_ref.back()) << "fewer steps (the loading's step is set by the median particles)";
+}
+
 TEST(Process, SinteringResultsDoNotDependOnTheThreadCount)
 {
   // bonded Maxwell contacts and mass conservation (each contact's lens, then

@@ -410,7 +410,7 @@ TEST(DemSystem, EqualPeriodMassScalingMakesTheSmallParticlesHeavierByTheSquareOf
   DemParameters           off;
   off.sintering.enabled = false;
   DemParameters on = off;
-  on.integration.equal_period_mass_scaling = true;
+  on.integration.equal_period_mass_scaling = IntegrationParameters::EqualPeriod::on;
   DemSystem a(make_specimen(balls), material::PowderMaterial{}, off);
   DemSystem b(make_specimen(balls), material::PowderMaterial{}, on);
   auto ratios = [&]() {
@@ -428,6 +428,54 @@ TEST(DemSystem, EqualPeriodMassScalingMakesTheSmallParticlesHeavierByTheSquareOf
       // a switch of beta keeps the per-particle factor
       a.set_mass_scaling(1e15), b.set_mass_scaling(1e15);
     }
+}
+
+// Switching the equal-period factor at run time ('below activation'): the
+// particle made heavier keeps its momentum, made lighter its velocity (no
+// kinetic energy added), the others are untouched, and switching back gives
+// bitwise the masses of a system built without it (docs/model.md 6.6).
+TEST(DemSystem, EqualPeriodSwitchKeepsMomentaWhenHeavierAndVelocitiesWhenLighter)
+{
+  const double            r = 1e-6;
+  const std::vector<Ball> balls = {{0, 0, 0, r}, {10 * r, 0, 0, 2 * r}, {30 * r, 0, 0, 4 * r}};
+  DemParameters           p;
+  p.sintering.enabled = false;
+  DemSystem s(make_specimen(balls), material::PowderMaterial{}, p);
+  const DemSystem built(make_specimen(balls), material::PowderMaterial{}, p);
+  EXPECT_FALSE(s.equal_period());
+  auto &P = s.particles_mutable();
+  for (std::size_t k = 0; k < P.size(); ++k)
+    P.vx[k] = 1e-3 * double(k + 1), P.wz[k] = 2e-3 * double(k + 1);
+  const auto   before = P;
+  const double dt0    = s.stable_time_step();
+  s.set_equal_period(true);
+  EXPECT_TRUE(s.equal_period());
+  for (std::size_t k = 0; k < P.size(); ++k)
+    {
+      const double f = before.r0[k] < 1.5 * r ? 4.0 : 1.0; // (2r/r)^2 for the smallest
+      EXPECT_NEAR(before.inv_mass[k] / P.inv_mass[k], f, 1e-12) << k;
+      EXPECT_NEAR(P.vx[k] / P.inv_mass[k], before.vx[k] / before.inv_mass[k], 1e-12 * before.vx[k] / before.inv_mass[k])
+        << "momentum of " << k;
+      EXPECT_NEAR(P.wz[k] / P.inv_inertia[k], before.wz[k] / before.inv_inertia[k],
+                  1e-12 * before.wz[k] / before.inv_inertia[k])
+        << "angular momentum of " << k;
+    }
+  EXPECT_GT(s.stable_time_step(), dt0); // the smallest no longer set the step alone
+  const auto heavy = P;
+  s.set_equal_period(false);
+  EXPECT_FALSE(s.equal_period());
+  for (std::size_t k = 0; k < P.size(); ++k)
+    {
+      EXPECT_EQ(P.inv_mass[k], built.particles().inv_mass[k]) << k;
+      EXPECT_EQ(P.inv_inertia[k], built.particles().inv_inertia[k]) << k;
+      EXPECT_EQ(P.vx[k], heavy.vx[k]) << "velocity kept by " << k;
+    }
+  // beta switches keep working on top of the factor
+  s.set_equal_period(true), s.set_mass_scaling(1e15), s.set_equal_period(false);
+  DemSystem light(make_specimen(balls), material::PowderMaterial{}, p);
+  light.set_mass_scaling(1e15);
+  for (std::size_t k = 0; k < P.size(); ++k)
+    EXPECT_EQ(P.inv_mass[k], light.particles().inv_mass[k]) << k;
 }
 
 // The time-step floor (docs/model.md section 6.6, time step in detail): a
