@@ -86,15 +86,18 @@ namespace hotpress::dem
     for (unsigned w = 0; w < n_walls; ++w)
       {
         const WallContacts &c = wall_[w];
+        // (the contacts apart hold zeros: adding them leaves every sum's
+        // bits as they are, so the loop adds all without a branch)
+        double   F = 0.0, k_sum = 0.0, friction = 0.0;
+        unsigned touching = 0;
         for (std::size_t k = 0; k < c.size(); ++k)
-          if (c.fn[k] != 0.0 || c.kn[k] != 0.0)
-            {
-              reactions_.normal_force[w] += c.fn[k];
-              reactions_.stiffness[w] += c.kn[k];
-              reactions_.contacts[w] += c.kn[k] > 0.0 ? 1u : 0u;
-              if (w == die_wall)
-                reactions_.die_axial_friction += c.ft_axial[k];
-            }
+          {
+            F += c.fn[k], k_sum += c.kn[k], friction += c.ft_axial[k];
+            touching += c.kn[k] > 0.0 ? 1u : 0u;
+          }
+        reactions_.normal_force[w] = F, reactions_.stiffness[w] = k_sum, reactions_.contacts[w] = touching;
+        if (w == die_wall)
+          reactions_.die_axial_friction = friction;
       }
   }
 } // namespace hotpress::dem
