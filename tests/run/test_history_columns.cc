@@ -54,12 +54,12 @@ namespace hotpress::run
     const auto         n = plain.names();
     EXPECT_EQ(n.front(), "time_s");
     EXPECT_EQ(n.back(), "wall_time_s");
-    EXPECT_EQ(n.size(), 37u); // with the envelope density, radius growth, solid volume error and mass scaling
+    EXPECT_EQ(n.size(), 38u); // with the envelope density, radius growth, solid volume error, mass scaling, equal period
     EXPECT_EQ(std::set<std::string>(n.begin(), n.end()).size(), n.size()); // unique
     // stresses in MPa, lengths in m, rates per s
     for (const char *c : {"punch_stress_MPa", "die_radial_stress_MPa", "specimen_height_m", "die_radius_m",
                           "densification_rate_per_s", "relative_density", "envelope_relative_density",
-                          "radius_growth", "solid_volume_error", "phi_V", "time_step_s"})
+                          "radius_growth", "solid_volume_error", "phi_V", "time_step_s", "equal_period"})
       index_of(n, c);
     const auto np = pair.names();
     EXPECT_EQ(std::vector<std::string>(np.end() - 2, np.end()),
