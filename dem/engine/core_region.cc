@@ -65,13 +65,26 @@ namespace hotpress::dem
     template <class F>
     double integrate12(const double a, const double b, const F &f)
     {
-      const auto  &g = gl12();
-      double       s = 0.0;
+      // the nodes' angles, their cosines and sines, once (the values computed in place before)
+      struct Nodes
+      {
+        std::array<double, 12> w{}, c{}, s{};
+        Nodes()
+        {
+          const auto &g = gl12();
+          for (int k = 0; k < 12; ++k)
+            {
+              const double th = 0.5 * M_PI * (1.0 + g.x[k]);
+              w[k] = g.w[k], c[k] = std::cos(th), s[k] = std::sin(th);
+            }
+        }
+      };
+      static const Nodes q;
+      double             s = 0.0;
       for (int k = 0; k < 12; ++k)
         {
-          const double th = 0.5 * M_PI * (1.0 + g.x[k]);
-          const double t  = a + 0.5 * (b - a) * (1.0 - std::cos(th));
-          s += g.w[k] * f(t) * std::sin(th);
+          const double t = a + 0.5 * (b - a) * (1.0 - q.c[k]);
+          s += q.w[k] * f(t) * q.s[k];
         }
       return s * 0.25 * M_PI * (b - a);
     }
