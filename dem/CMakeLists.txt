@@ -13,6 +13,7 @@ add_library(hotpress_dem
   engine/dem_system.cc
   engine/pair_forces.cc
   engine/pair_kernel.cc
+  engine/wall_kernel.cc
   engine/wall_forces.cc
   engine/integration.cc
   engine/time_step.cc
@@ -39,3 +40,5 @@ set_source_files_properties(engine/walls.cc PROPERTIES COMPILE_OPTIONS -ffp-cont
 # loops it vectorised goes to pair_kernel.vec.txt in the build directory.
 set_source_files_properties(engine/pair_kernel.cc PROPERTIES COMPILE_OPTIONS
   "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/pair_kernel.vec.txt")
+set_source_files_properties(engine/wall_kernel.cc PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/wall_kernel.vec.txt")

@@ -98,8 +98,9 @@ namespace hotpress::dem
     /// with half the rest criterion as its bound (docs/model.md section 6.6).
     bool     load_hold_mass_scaling = true;
     /// The bonds' forces by the contact kernel on vector lanes
-    /// (dem/engine/pair_kernel.cc); false: the general loop for every contact
-    /// (the same laws, other rounding; for comparison).
+    /// (dem/engine/pair_kernel.cc), and the wall contacts' by theirs
+    /// (dem/engine/wall_kernel.cc); false: the general loops for every
+    /// contact (the same laws, other rounding; for comparison).
     bool     vector_kernel = true;
     double   safety_factor        = 0.5;    ///< C in dt = C min sqrt(m*/k)
     double   max_time_step        = 10.0;   ///< upper bound on dt [s]

@@ -235,6 +235,8 @@ namespace hotpress::dem
     /// compute_pair_forces, which takes the rest, to skip.
     void compute_pair_kernel(double dt);
     void compute_wall_forces(double dt);
+    /// The same on vector lanes (wall_kernel.cc), with 'vector kernel'.
+    void compute_wall_kernel(double dt);
     void add_wall_forces();
     void sum_wall_reactions();
     void gather_forces();

@@ -9,6 +9,7 @@
 #include "dem_test_utils.h"
 
 #include <gtest/gtest.h>
+#include <memory>
 
 #include <cmath>
 #include <set>
@@ -563,8 +564,73 @@ TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
 // through the smooth activation (the bonds' fading friction spring) and
 // past it: the kernel's trajectories are the same for one and two threads
 // bit for bit, and follow the general loop's to rounding.
+// The wall contacts on vector lanes (wall_kernel.cc) against the scalar
+// loop (wall_forces.cc): the same law, other rounding (no FMA contraction).
+// A cold packing pressed into the die; after one step from the same state
+// every wall contact's force and torque agree to rounding, the touching
+// sets are the same, and two threads give the same bits as one.
+TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
+{
+  const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
+  auto make = [&](const bool kernel, const int threads) {
+    DemParameters p;
+    p.sintering.enabled         = false;
+    p.integration.threads       = threads;
+    p.integration.vector_kernel = kernel;
+    auto s = std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+    for (int k = 0; k < 200; ++k)
+      {
+        s->walls().v_top = -2e-8;
+        s->step(0.05);
+      }
+    return s;
+  };
+  // the same state for all three: the packing pressed by the scalar loop, then
+  // copied, one step each
+  auto base = make(false, 1);
+  const DemSystem::State state = base->save_state();
+  std::size_t touching = 0;
+  double      worst = 0.0, scale = 0.0;
+  std::vector<std::unique_ptr<DemSystem>> runs;
+  for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
+    {
+      DemParameters p;
+      p.sintering.enabled         = false;
+      p.integration.threads       = threads;
+      p.integration.vector_kernel = kernel;
+      runs.push_back(std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p));
+      runs.back()->restore_state(state);
+      runs.back()->walls().v_top = -2e-8;
+      runs.back()->step(0.05);
+    }
+  for (unsigned w = 0; w < n_walls; ++w)
+    {
+      const WallContacts &a = runs[0]->wall_contacts(w), &b = runs[1]->wall_contacts(w), &c = runs[2]->wall_contacts(w);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t k = 0; k < a.size(); ++k)
+        {
+          EXPECT_EQ(a.touching[k], b.touching[k]) << "wall " << w << " contact " << k;
+          touching += a.touching[k];
+          for (const auto m : {&WallContacts::fx, &WallContacts::fy, &WallContacts::fz, &WallContacts::tx,
+                               &WallContacts::ty, &WallContacts::tz, &WallContacts::fn, &WallContacts::kn})
+            {
+              worst = std::max(worst, std::fabs((a.*m)[k] - (b.*m)[k]));
+              scale = std::max(scale, std::fabs((a.*m)[k]));
+              EXPECT_EQ((b.*m)[k], (c.*m)[k]) << "bitwise 1 against 2 threads, wall " << w << " contact " << k;
+            }
+        }
+    }
+  std::printf("[wall kernel] %zu touching wall contacts, largest difference to the scalar loop %.2e of the largest value\n",
+              touching, worst / scale);
+  ASSERT_GT(touching, 20u) << "the packing touches the walls";
+  EXPECT_LT(worst, 1e-12 * scale) << "rounding only";
+  EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
+}
+
 TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
 {
+  // (the walls go through their kernel too with 'vector kernel': the paths
+  // then differ by the rounding of both)
   const std::vector<Ball>        balls = random_cloud(200, 7, 18e-6, 25e-6);
   const material::PowderMaterial m;
   struct Run
@@ -601,7 +667,7 @@ TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
       double worst = 0.0;
       for (std::size_t p = 0; p < one.z.size(); ++p)
         worst = std::max({worst, std::fabs(one.z[p] - general.z[p]), std::fabs(one.x[p] - general.x[p])});
-      EXPECT_LT(worst, 1e-14) << "m, T = " << T_hot << " (the particles are 2-8 um; measured 1.2e-16)";
+      EXPECT_LT(worst, 1e-13) << "m, T = " << T_hot << " (the particles are 2-8 um; measured 3.4e-14 with the walls' kernel, 1.2e-16 without)";
       EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
     }
 }
