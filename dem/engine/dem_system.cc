@@ -244,8 +244,6 @@ namespace hotpress::dem
     const bool sinter  = maxwell_ && !pairs_.maxwell.empty();
     kernel_pass_       = pair_kernel_applies(sinter);
     const bool scatter = threads_ == 1 && !kernel_pass_;
-    // the wall contacts on vector lanes too (wall_kernel.cc), in every state
-    const bool wall_kernel = parameters_.integration.vector_kernel;
     if (kernel_pass_)
       compute_pair_kernel(dt);
     if (scatter)
@@ -254,13 +252,13 @@ namespace hotpress::dem
         for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
           std::fill(v->begin(), v->end(), 0.0);
         sinter ? compute_pair_forces<true, true>(dt) : compute_pair_forces<false, true>(dt);
-        wall_kernel ? compute_wall_kernel(dt) : compute_wall_forces(dt);
+        compute_wall_forces(dt);
         add_wall_forces();
       }
     else
       {
         sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
-        wall_kernel ? compute_wall_kernel(dt) : compute_wall_forces(dt);
+        compute_wall_forces(dt);
         gather_forces();
       }
     integrate(dt);

@@ -234,9 +234,11 @@ namespace hotpress::dem
     /// per-contact buffers; marks them in kernel_done_ for
     /// compute_pair_forces, which takes the rest, to skip.
     void compute_pair_kernel(double dt);
+    /// The wall contacts' forces: each wall's list by the scalar loop, or
+    /// with 'vector kernel' by compute_wall_kernel.
     void compute_wall_forces(double dt);
-    /// The same on vector lanes (wall_kernel.cc), with 'vector kernel'.
-    void compute_wall_kernel(double dt);
+    /// The contacts of wall @p w on vector lanes (wall_kernel.cc).
+    void compute_wall_kernel(unsigned w, double dt);
     void add_wall_forces();
     void sum_wall_reactions();
     void gather_forces();

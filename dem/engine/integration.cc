@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace hotpress::dem
 {
@@ -111,12 +110,13 @@ namespace hotpress::dem
     const double tau_b = parameters_.integration.background_damping_time;
     const double decay = tau_b > 0.0 ? std::exp(-dt / tau_b) : 1.0; // background damping
     // the largest displacement since the neighbour build, each thread's own, then the largest
-    std::vector<double> part_d2(std::size_t(std::max(threads_, 1)), 0.0);
     displacement2_.resize(particles_.size());
-    for_thread_shares(threads_, particles_.size(), [&](const std::size_t begin, const std::size_t end, const int t) {
-      part_d2[std::size_t(t)] = leapfrog(particles_, x_ref_.data(), y_ref_.data(), z_ref_.data(), displacement2_.data(),
-                                         begin, end, dt, gravity_, decay);
-    });
-    max_disp2_ = *std::max_element(part_d2.begin(), part_d2.end());
+    max_disp2_ = reduce_thread_shares(
+      threads_, particles_.size(), 0.0,
+      [&](const std::size_t begin, const std::size_t end) {
+        return leapfrog(particles_, x_ref_.data(), y_ref_.data(), z_ref_.data(), displacement2_.data(), begin, end,
+                        dt, gravity_, decay);
+      },
+      [](const double a, const double b) { return a < b ? b : a; });
   }
 } // namespace hotpress::dem

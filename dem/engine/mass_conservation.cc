@@ -50,7 +50,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace hotpress::dem
 {
@@ -108,8 +107,7 @@ namespace hotpress::dem
       bool   any_exhausted = false, any = false;
       double max_dr        = 0.0;
     };
-    std::vector<Share> shares(std::size_t(std::max(threads_, 1)));
-    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, const int t) {
+    const Share all = reduce_thread_shares(threads_, n, Share{}, [&](const std::size_t begin, const std::size_t end) {
       bool   any_exhausted = false, any = false;
       double max_dr        = 0.0;
       for (std::size_t p = begin; p < end; ++p)
@@ -146,12 +144,12 @@ namespace hotpress::dem
         if (grown_[p] != 0.0)
           any = true, max_dr = std::max(max_dr, std::fabs(grown_[p]));
       }
-      shares[std::size_t(t)] = Share{any_exhausted, any, max_dr};
+      return Share{any_exhausted, any, max_dr};
+    }, [](const Share &a, const Share &b) {
+      return Share{a.any_exhausted || b.any_exhausted, a.any || b.any, std::max(a.max_dr, b.max_dr)};
     });
-    bool   any_exhausted = false, any = false;
-    double max_dr        = 0.0;
-    for (const Share &sh : shares)
-      any_exhausted |= sh.any_exhausted, any |= sh.any, max_dr = std::max(max_dr, sh.max_dr);
+    const bool   any_exhausted = all.any_exhausted, any = all.any;
+    const double max_dr        = all.max_dr;
     if (!any && !any_exhausted)
       return;
     // 3. the growth is geometric: into the viscous and largest overlaps of the

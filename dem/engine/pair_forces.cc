@@ -7,9 +7,8 @@
 #include "dem/engine/dem_system.h"
 #include "dem/engine/thread_shares.h"
 
-#include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 namespace hotpress::dem
 {
@@ -43,10 +42,10 @@ namespace hotpress::dem
     const std::uint8_t *__restrict done = kernel_pass_ ? kernel_done_.data() : nullptr;
 
     // the bonds formed and broken, counted by each thread, then summed
-    std::vector<std::uint64_t> formed_by(std::size_t(std::max(threads_, 1)), 0), broken_by(formed_by);
+    using Counts = std::array<std::uint64_t, 2>;
     // (scattering the forces as they are computed: one thread)
-    for_thread_shares(Scatter ? 1 : threads_, n_pairs,
-                      [&](const std::size_t begin, const std::size_t end, const int t) {
+    const Counts counts = reduce_thread_shares(Scatter ? 1 : threads_, n_pairs, Counts{0, 0},
+                                               [&](const std::size_t begin, const std::size_t end) {
       std::uint64_t formed = 0, broken_count = 0;
       for (std::size_t k = begin; k < end; ++k)
         {
@@ -206,10 +205,9 @@ namespace hotpress::dem
               P.li[k] = li, P.lj[k] = lj;
             }
         }
-      formed_by[std::size_t(t)] = formed, broken_by[std::size_t(t)] = broken_count;
-    });
-    for (std::size_t t = 0; t < formed_by.size(); ++t)
-      counters_.bonds_formed += formed_by[t], counters_.bonds_broken += broken_by[t];
+      return Counts{formed, broken_count};
+    }, [](const Counts &a, const Counts &b) { return Counts{a[0] + b[0], a[1] + b[1]}; });
+    counters_.bonds_formed += counts[0], counters_.bonds_broken += counts[1];
   }
 
   // the four loops step() dispatches to

@@ -13,6 +13,7 @@
 // step).
 
 #include <cstddef>
+#include <vector>
 
 #include <omp.h>
 
@@ -33,5 +34,26 @@ namespace hotpress::dem
       const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
       range(n * t / T, n * (t + 1) / T, int(t));
     }
+  }
+
+  /// The values range(begin, end) returns for the shares of [0, n), combined
+  /// in thread order from @p init: combine(...combine(init, v_0)..., v_T-1).
+  /// For the exact reductions of the engine (counts, flags, maxima). With
+  /// one thread combine(init, range(0, n)), directly; only several threads
+  /// keep a value per thread.
+  template <class T, class Range, class Combine>
+  T reduce_thread_shares(const int threads, const std::size_t n, const T init, const Range &range,
+                         const Combine &combine)
+  {
+    if (threads <= 1)
+      return combine(init, range(std::size_t(0), n));
+    std::vector<T> part(std::size_t(threads), init);
+    for_thread_shares(threads, n, [&](const std::size_t begin, const std::size_t end, const int t) {
+      part[std::size_t(t)] = range(begin, end);
+    });
+    T all = init;
+    for (const T &v : part)
+      all = combine(all, v);
+    return all;
   }
 } // namespace hotpress::dem

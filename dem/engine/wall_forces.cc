@@ -20,6 +20,11 @@ namespace hotpress::dem
         WallContacts &C = wall_[w];
         if (!walls_.present[w] || C.size() == 0)
           continue;
+        if (parameters_.integration.vector_kernel)
+          {
+            compute_wall_kernel(w, dt); // the same law on vector lanes (wall_kernel.cc)
+            continue;
+          }
         const double      E_star = E_star_w_[w], G_star = G_star_w_[w];
         const KelvinVoigt law    = wall_law_[w];
         const DieWalls    W      = walls_;

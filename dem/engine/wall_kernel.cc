@@ -95,25 +95,20 @@ namespace hotpress::dem
     }
   } // namespace
 
-  void DemSystem::compute_wall_kernel(const double dt)
+  void DemSystem::compute_wall_kernel(const unsigned w, const double dt)
   {
     const ParticleStore &Pp = particles_;
-    for (unsigned w = 0; w < n_walls; ++w)
-      {
-        WallContacts &C = wall_[w];
-        if (!walls_.present[w] || C.size() == 0)
-          continue;
-        const WallArrays A{Pp.x.data(),  Pp.y.data(),  Pp.z.data(),  Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
-                           Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(),  Pp.growth.data(),
-                           Pp.inv_mass.data(), C.p.data(), C.sx.data(), C.sy.data(), C.sz.data(),
-                           C.touching.data(), C.fx.data(), C.fy.data(), C.fz.data(), C.tx.data(), C.ty.data(),
-                           C.tz.data(), C.fn.data(), C.kn.data(), C.ft_axial.data()};
-        const auto lanes = w == die_wall ? wall_lanes<die_wall> : w == bottom_punch ? wall_lanes<bottom_punch>
-                                                                                    : wall_lanes<top_punch>;
-        const DieWalls W = walls_;
-        for_thread_shares(threads_, C.size(), [&](const std::size_t begin, const std::size_t end, int) {
-          lanes(A, W, wall_law_[w], E_star_w_[w], G_star_w_[w], dt, begin, end);
-        });
-      }
+    WallContacts        &C  = wall_[w];
+    const WallArrays     A{Pp.x.data(),  Pp.y.data(),  Pp.z.data(),  Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
+                       Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(),  Pp.growth.data(),
+                       Pp.inv_mass.data(), C.p.data(), C.sx.data(), C.sy.data(), C.sz.data(),
+                       C.touching.data(), C.fx.data(), C.fy.data(), C.fz.data(), C.tx.data(), C.ty.data(),
+                       C.tz.data(), C.fn.data(), C.kn.data(), C.ft_axial.data()};
+    const auto lanes = w == die_wall ? wall_lanes<die_wall> : w == bottom_punch ? wall_lanes<bottom_punch>
+                                                                                : wall_lanes<top_punch>;
+    const DieWalls W = walls_;
+    for_thread_shares(threads_, C.size(), [&](const std::size_t begin, const std::size_t end, int) {
+      lanes(A, W, wall_law_[w], E_star_w_[w], G_star_w_[w], dt, begin, end);
+    });
   }
 } // namespace hotpress::dem

@@ -577,31 +577,28 @@ TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
     p.sintering.enabled         = false;
     p.integration.threads       = threads;
     p.integration.vector_kernel = kernel;
-    auto s = std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
-    for (int k = 0; k < 200; ++k)
+    return std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+  };
+  const auto press = [](DemSystem &s, const int steps) {
+    for (int k = 0; k < steps; ++k)
       {
-        s->walls().v_top = -2e-8;
-        s->step(0.05);
+        s.walls().v_top = -2e-8;
+        s.step(0.05);
       }
-    return s;
   };
   // the same state for all three: the packing pressed by the scalar loop, then
   // copied, one step each
   auto base = make(false, 1);
+  press(*base, 200);
   const DemSystem::State state = base->save_state();
   std::size_t touching = 0;
   double      worst = 0.0, scale = 0.0;
   std::vector<std::unique_ptr<DemSystem>> runs;
   for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
     {
-      DemParameters p;
-      p.sintering.enabled         = false;
-      p.integration.threads       = threads;
-      p.integration.vector_kernel = kernel;
-      runs.push_back(std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p));
+      runs.push_back(make(kernel, threads));
       runs.back()->restore_state(state);
-      runs.back()->walls().v_top = -2e-8;
-      runs.back()->step(0.05);
+      press(*runs.back(), 1);
     }
   for (unsigned w = 0; w < n_walls; ++w)
     {
