@@ -237,30 +237,36 @@ namespace hotpress::dem
     // particle gathers its contacts afterwards. Both sum a particle's
     // contacts in increasing contact order and then the walls, so the two
     // paths give bitwise the same forces.
-    // With the contact kernel (pair_kernel.cc) the bonds are computed in a
-    // vectorised pass first and the general loop takes the rest (the
-    // contacts that are not bonds, bonds breaking now); both store
-    // per-contact forces, gathered in the same fixed order.
+    // With the contact kernel (pair_kernel.cc), in the cold state every
+    // contact is computed on vector lanes (one thread adds the forces to
+    // the particles after, in contact order; several store them); in the
+    // sintering state the bonds are, and the general loop takes the rest
+    // (the contacts that are not bonds, bonds breaking now), both storing
+    // per-contact forces. Every path sums a particle's contacts in the same
+    // fixed order.
     const bool sinter  = maxwell_ && !pairs_.maxwell.empty();
     kernel_pass_       = pair_kernel_applies(sinter);
-    const bool scatter = threads_ == 1 && !kernel_pass_;
-    if (kernel_pass_)
-      compute_pair_kernel(dt);
+    const bool cold_kernel = kernel_pass_ && !sinter;
+    const bool scatter = threads_ == 1 && (!kernel_pass_ || cold_kernel);
     if (scatter)
       {
         ParticleStore &Pp = particles_;
         for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
           std::fill(v->begin(), v->end(), 0.0);
-        sinter ? compute_pair_forces<true, true>(dt) : compute_pair_forces<false, true>(dt);
-        compute_wall_forces(dt);
-        add_wall_forces();
       }
-    else
+    if (cold_kernel)
+      compute_cold_kernel(dt, scatter);
+    else if (kernel_pass_)
+      compute_pair_kernel(dt);
+    if (!cold_kernel)
       {
-        sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
-        compute_wall_forces(dt);
-        gather_forces();
+        if (scatter)
+          sinter ? compute_pair_forces<true, true>(dt) : compute_pair_forces<false, true>(dt);
+        else
+          sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
       }
+    compute_wall_forces(dt);
+    scatter ? add_wall_forces() : gather_forces();
     integrate(dt);
     if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
         counters_.steps % parameters_.sintering.mass_conservation_interval == 0)

@@ -227,13 +227,25 @@ namespace hotpress::dem
     bool needs_rebuild() const;
     template <bool Sintering, bool Scatter>
     void compute_pair_forces(double dt);
-    /// Whether the contact kernel (pair_kernel.cc) takes the bonds (in the
-    /// sintering state, without a tangential viscosity of the bonds).
+    /// Whether the contact kernel (pair_kernel.cc) applies: in the cold
+    /// state to every contact, in the sintering state to the bonds (without
+    /// a tangential viscosity of the bonds).
     bool pair_kernel_applies(bool sintering) const;
     /// The contact kernel: every bond that holds this step, into the
     /// per-contact buffers; marks them in kernel_done_ for
     /// compute_pair_forces, which takes the rest, to skip.
     void compute_pair_kernel(double dt);
+    /// The contact kernel of the cold state: every contact (the touching
+    /// ones compacted into kernel_touching_ and computed eight at a time);
+    /// @p scatter: their forces added to the particles (one thread), else
+    /// into the per-contact buffers for gather_forces.
+    void compute_cold_kernel(double dt, bool scatter);
+    /// The results of the touching contacts touching[0, n) from their
+    /// places offset + m of kernel_results_ to the contacts; @p scatter:
+    /// their forces added to the particles in contact order, else stored
+    /// for gather_forces (integration.cc: the same rounding as the gather).
+    void take_touching_results(const std::uint32_t *touching, std::size_t n, std::size_t offset,
+                               bool scatter);
     /// The wall contacts' forces: each wall's list by the scalar loop, or
     /// with 'vector kernel' by compute_wall_kernel.
     void compute_wall_forces(double dt);
@@ -302,6 +314,8 @@ namespace hotpress::dem
     // the contacts the contact kernel computed this step (scratch, not state)
     std::vector<std::uint8_t> kernel_done_;
     std::vector<double>       kernel_spring_force_;
+    std::vector<std::uint32_t> kernel_touching_; ///< the touching contacts of the cold kernel, per thread share
+    std::array<std::vector<double>, 12> kernel_results_; ///< their results by place in kernel_touching_
     bool                      kernel_pass_ = false;
     // scratch of conserve_mass() (not state)
     std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;

@@ -49,6 +49,40 @@ namespace hotpress::dem
     });
   }
 
+  void DemSystem::take_touching_results(const std::uint32_t *touching, const std::size_t n,
+                                        const std::size_t offset, const bool scatter)
+  {
+    ParticleStore &Pp = particles_;
+    PairContacts  &P  = pairs_;
+    double *__restrict FX = Pp.fx.data(), *__restrict FY = Pp.fy.data(), *__restrict FZ = Pp.fz.data();
+    double *__restrict TX = Pp.tx.data(), *__restrict TY = Pp.ty.data(), *__restrict TZ = Pp.tz.data();
+    const auto &R = kernel_results_;
+    const double *fx = R[0].data() + offset, *fy = R[1].data() + offset, *fz = R[2].data() + offset,
+                 *cx = R[3].data() + offset, *cy = R[4].data() + offset, *cz = R[5].data() + offset,
+                 *li = R[6].data() + offset, *lj = R[7].data() + offset, *fn = R[8].data() + offset,
+                 *sx = R[9].data() + offset, *sy = R[10].data() + offset, *sz = R[11].data() + offset;
+    for (std::size_t m = 0; m < n; ++m)
+      {
+        const std::uint32_t k = touching[m];
+        P.sx[k] = sx[m], P.sy[k] = sy[m], P.sz[k] = sz[m], P.fn[k] = fn[m];
+        if (scatter)
+          {
+            // as gather_forces sums them: contacts in increasing order, walls after
+            const std::uint32_t i = P.i[k], j = P.j[k];
+            FX[i] += fx[m], FY[i] += fy[m], FZ[i] += fz[m];
+            TX[i] += li[m] * cx[m], TY[i] += li[m] * cy[m], TZ[i] += li[m] * cz[m];
+            FX[j] -= fx[m], FY[j] -= fy[m], FZ[j] -= fz[m];
+            TX[j] += lj[m] * cx[m], TY[j] += lj[m] * cy[m], TZ[j] += lj[m] * cz[m];
+          }
+        else
+          {
+            P.fx[k] = fx[m], P.fy[k] = fy[m], P.fz[k] = fz[m];
+            P.cx[k] = cx[m], P.cy[k] = cy[m], P.cz[k] = cz[m];
+            P.li[k] = li[m], P.lj[k] = lj[m];
+          }
+      }
+  }
+
   namespace
   {
     /// The update of particles [begin, end) (integrate() below), on arrays

@@ -181,17 +181,135 @@ namespace hotpress::dem
             }
         }
     }
+
+    /// The cold state, first pass over the contacts [begin, end): which
+    /// touch (delta = r_i + r_j - d > 0, the overlap the second pass
+    /// computes with the same operations); the others lose their history
+    /// and get zero force, as in the general loop (for a contact that never
+    /// bonded, being apart and touching without overlap come to the same;
+    /// their force buffers are zeroed only where they are gathered).
+    /// Returns how many touch; their indices go to touching[0, n) in
+    /// increasing order.
+    template <bool Gather>
+    std::size_t apart_lanes(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
+                            std::uint32_t *__restrict touching)
+    {
+      const KernelArrays A = arrays;
+#pragma GCC ivdep
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = A.i[k], j = A.j[k];
+          const double dx = A.x[j] - A.x[i], dy = A.y[j] - A.y[i], dz = A.z[j] - A.z[i];
+          const bool   on = (A.r[i] + A.r[j]) - std::sqrt(dx * dx + dy * dy + dz * dz) > 0.0;
+          A.done[k]       = on;
+          A.flags[k]      = on ? PairContacts::touching : 0;
+          if (!on)
+            {
+              A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0, A.fn[k] = 0.0;
+              if constexpr (Gather)
+                {
+                  A.fx[k] = 0.0, A.fy[k] = 0.0, A.fz[k] = 0.0;
+                  A.cx[k] = 0.0, A.cy[k] = 0.0, A.cz[k] = 0.0;
+                }
+            }
+        }
+      // (a loop of its own: the compaction does not vectorise)
+      std::size_t n = 0;
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          touching[n] = std::uint32_t(k);
+          n += A.done[k];
+        }
+      return n;
+    }
+
+    /// The results of the touching contacts of the cold kernel, by their
+    /// place m in the compacted list (contiguous stores: scattered vector
+    /// stores cost more than the scalar copy to the contacts after).
+    struct TouchingResults
+    {
+      double *fx, *fy, *fz, *cx, *cy, *cz, *li, *lj, *fn, *sx, *sy, *sz;
+    };
+
+    /// The cold state, second pass: the Kelvin-Voigt law (kelvin_voigt.h:
+    /// Hertz spring, damping, no tension, the Coulomb spring of
+    /// coulomb_friction.h in its branch-free form) of the touching contacts
+    /// touching[0, n), eight at a time, their state gathered by contact.
+    void touching_lanes(const KernelArrays &arrays, const KernelConstants &C,
+                        const std::uint32_t *__restrict touching, const std::size_t n,
+                        const TouchingResults &results)
+    {
+      const KernelArrays    A  = arrays;
+      const TouchingResults R  = results;
+      const double          dt = C.dt, E_star = C.E_star, sqrt_s = C.sqrt_s;
+      const double          kt_factor = C.kv->tangential_stiffness_factor(C.E_star, C.G_star); // k_t = factor a_H
+      const KelvinVoigt    &law       = *C.kv;
+#pragma GCC ivdep
+      for (std::size_t m = 0; m < n; ++m)
+        {
+          const std::uint32_t k = touching[m];
+          const Lane          c = lane_kinematics<true>(A, A.i[k], A.j[k]);
+          const double sqrt_R = A.sqrt_R0[k] * sqrt_s, m_star = A.m_star[k];
+          const double a_H    = HertzNormal::contact_radius_from_sqrt(sqrt_R, c.delta);
+          const double k_n    = KelvinVoigt::normal_stiffness(E_star, a_H);
+          const double Fe     = HertzNormal::force_from_stiffness(k_n, c.delta);
+          const double Fn     = std::max(Fe + law.damping().force(m_star, k_n, c.vn), 0.0);
+          Vec3d        spring{A.sx[k], A.sy[k], A.sz[k]};
+          bool         sliding;
+          const Vec3d  Ft = law.friction().template update<true>(spring, {c.nx, c.ny, c.nz}, c.vt, dt,
+                                                                  kt_factor * a_H, m_star, Fn, sliding);
+          R.sx[m] = spring.x, R.sy[m] = spring.y, R.sz[m] = spring.z, R.fn[m] = Fn;
+          R.fx[m] = -Fn * c.nx + Ft.x, R.fy[m] = -Fn * c.ny + Ft.y, R.fz[m] = -Fn * c.nz + Ft.z;
+          R.cx[m] = c.ny * Ft.z - c.nz * Ft.y, R.cy[m] = c.nz * Ft.x - c.nx * Ft.z;
+          R.cz[m] = c.nx * Ft.y - c.ny * Ft.x;
+          R.li[m] = c.li, R.lj[m] = c.lj;
+        }
+    }
   } // namespace
 
   bool DemSystem::pair_kernel_applies(const bool sintering) const
   {
-    // the bonds of the sintering state; the cold contacts stay with the
-    // general loop, whose early exit for the pairs apart beat full vector
-    // lanes (measured: 69 against 64 ns a particle-step on the cold bench);
-    // a tangential viscosity of the bonds, or the kernel turned off: the
+    // the cold state: every contact; the sintering state: the bonds; a
+    // tangential viscosity of the bonds, or the kernel turned off: the
     // general loop alone
-    return sintering && parameters_.integration.vector_kernel &&
-           parameters_.sintering.tangential_viscosity_fraction == 0.0;
+    return parameters_.integration.vector_kernel &&
+           (!sintering || parameters_.sintering.tangential_viscosity_fraction == 0.0);
+  }
+
+  void DemSystem::compute_cold_kernel(const double dt, const bool scatter)
+  {
+    const std::size_t n_pairs = pairs_.size();
+    kernel_done_.resize(n_pairs);
+    kernel_touching_.resize(n_pairs);
+    for (auto &v : kernel_results_)
+      v.resize(n_pairs);
+    ParticleStore &Pp = particles_;
+    PairContacts  &P  = pairs_;
+    MaxwellStore  &M  = P.maxwell;
+    const KernelArrays A{Pp.x.data(), Pp.y.data(), Pp.z.data(), Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
+                         Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(), P.i.data(), P.j.data(),
+                         P.sqrt_R0.data(), P.m_star.data(), P.flags.data(), kernel_done_.data(),
+                         M.delta_v.data(), M.delta_e.data(), M.neck.data(), M.delta_max.data(),
+                         M.neck_law.data(), M.capped.data(), nullptr, P.fx.data(),
+                         P.fy.data(), P.fz.data(), P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(),
+                         P.lj.data(), P.fn.data(), P.sx.data(), P.sy.data(), P.sz.data()};
+    const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
+                            activation_reached_, &pair_law_, maxwell_.get()};
+    auto &Rv = kernel_results_;
+    // each thread its share of the list, compacted into its own part of
+    // kernel_touching_ and of the results
+    for_thread_shares(scatter ? 1 : threads_, n_pairs, [&](const std::size_t begin, const std::size_t end, int) {
+      std::uint32_t *touching = kernel_touching_.data() + begin;
+      const std::size_t n = scatter ? apart_lanes<false>(A, begin, end, touching)
+                                    : apart_lanes<true>(A, begin, end, touching);
+      const TouchingResults R{Rv[0].data() + begin, Rv[1].data() + begin, Rv[2].data() + begin,
+                              Rv[3].data() + begin, Rv[4].data() + begin, Rv[5].data() + begin,
+                              Rv[6].data() + begin, Rv[7].data() + begin, Rv[8].data() + begin,
+                              Rv[9].data() + begin, Rv[10].data() + begin, Rv[11].data() + begin};
+      touching_lanes(A, C, touching, n, R);
+      // back to the contacts (integration.cc)
+      take_touching_results(touching, n, begin, scatter);
+    });
   }
 
   void DemSystem::compute_pair_kernel(const double dt)

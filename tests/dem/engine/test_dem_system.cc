@@ -624,6 +624,80 @@ TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
   EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
 }
 
+// The cold state's contact kernel (pair_kernel.cc: every contact, the
+// touching ones compacted onto vector lanes) against the general loop, one
+// step from the same pressed state: the same touching contacts, every
+// contact's spring and normal force and every particle's force and torque
+// agree to rounding, and two threads give the same bits as one.
+TEST(DemSystem, ColdKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
+{
+  const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
+  auto make = [&](const bool kernel, const int threads) {
+    DemParameters p;
+    p.sintering.enabled         = false;
+    p.integration.threads       = threads;
+    p.integration.vector_kernel = kernel;
+    return std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+  };
+  const auto press = [](DemSystem &s, const int steps) {
+    for (int k = 0; k < steps; ++k)
+      {
+        s.walls().v_top = -2e-8;
+        s.step(0.05);
+      }
+  };
+  auto base = make(false, 1);
+  press(*base, 200);
+  const DemSystem::State state = base->save_state();
+  std::vector<std::unique_ptr<DemSystem>> runs;
+  for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
+    {
+      runs.push_back(make(kernel, threads));
+      runs.back()->restore_state(state);
+      press(*runs.back(), 1);
+    }
+  const PairContacts &a = runs[0]->pairs(), &b = runs[1]->pairs(), &c = runs[2]->pairs();
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t touching = 0, springs = 0;
+  double      worst = 0.0, scale = 0.0;
+  // contacts: the springs and normal forces, each against its largest value
+  // (the overlap of a barely touching pair cancels to few digits)
+  for (const auto m : {&PairContacts::sx, &PairContacts::sy, &PairContacts::sz, &PairContacts::fn})
+    {
+      double largest = 0.0, diff = 0.0;
+      for (std::size_t k = 0; k < a.size(); ++k)
+        {
+          largest = std::max(largest, std::fabs((a.*m)[k]));
+          diff    = std::max(diff, std::fabs((a.*m)[k] - (b.*m)[k]));
+          EXPECT_EQ((b.*m)[k], (c.*m)[k]) << "bitwise 1 against 2 threads, contact " << k;
+        }
+      EXPECT_LT(diff, 1e-12 * largest) << "rounding only";
+    }
+  for (std::size_t k = 0; k < a.size(); ++k)
+    {
+      EXPECT_EQ(a.flags[k], b.flags[k]) << "contact " << k;
+      EXPECT_EQ(b.flags[k], c.flags[k]) << "contact " << k;
+      touching += (a.flags[k] & PairContacts::touching) != 0;
+      springs += a.sx[k] != 0.0;
+    }
+  const ParticleStore &pa = runs[0]->particles(), &pb = runs[1]->particles(), &pc = runs[2]->particles();
+  for (std::size_t p = 0; p < pa.size(); ++p)
+    for (const auto m : {&ParticleStore::fx, &ParticleStore::fy, &ParticleStore::fz, &ParticleStore::tx,
+                         &ParticleStore::ty, &ParticleStore::tz, &ParticleStore::x, &ParticleStore::vx})
+      {
+        worst = std::max(worst, std::fabs((pa.*m)[p] - (pb.*m)[p]));
+        scale = std::max(scale, std::fabs((pa.*m)[p]));
+        EXPECT_EQ((pb.*m)[p], (pc.*m)[p]) << "bitwise 1 against 2 threads, particle " << p;
+      }
+  std::printf("[cold kernel] %zu touching of %zu contacts (%zu springs), largest difference to the general loop "
+              "%.2e of the largest value\n", touching, a.size(), springs, worst / scale);
+  ASSERT_GT(touching, 100u) << "the packing is pressed";
+  ASSERT_GT(springs, 100u) << "the friction springs are loaded";
+  ASSERT_LT(touching, a.size()) << "some listed contacts are apart";
+  EXPECT_LT(worst, 1e-12 * scale) << "rounding only";
+  EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
+}
+
 TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
 {
   // (the walls go through their kernel too with 'vector kernel': the paths
