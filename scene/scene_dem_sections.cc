@@ -234,9 +234,10 @@ namespace hotpress::scene
                       "'rest energy ratio' as its bound; false: 'loading mass scaling' until heating starts\n"
                       "(docs/model.md section 6.6).");
     prm.declare_entry("vector bond kernel", "true", Bool(),
-                      "The bonds' and the wall contacts' forces eight at a time on the CPU's vector registers (the\n"
-                      "same laws; results independent of the thread count); false: the general contact loops for\n"
-                      "every contact, whose rounding differs (for comparison).");
+                      "The contacts' forces eight at a time on the CPU's vector registers: the cold contacts (the\n"
+                      "touching ones of the list, compacted), the bonds and the wall contacts (the same laws; results\n"
+                      "independent of the thread count); false: the general contact loops for every contact, whose\n"
+                      "rounding differs (for comparison).");
     prm.declare_entry("activation mass scaling floor", "0.01", P::in_range(1e-6, 1, ""),
                       "While the contact law changes (the activation interval while heating) the same guard may\n"
                       "lower beta down to this fraction of 'mass scaling', keeping the kinetic/elastic energy of\n"

@@ -1,4 +1,6 @@
-// DemSystem: the contact kernel, the bonds' forces on vector registers.
+// DemSystem: the contact kernel, the contacts' forces on vector registers:
+// in the cold state every contact (apart_lanes, touching_lanes below), in
+// the sintering state the bonds.
 //
 // In the sintering state most contacts of a step are bonds, and every bond
 // takes the same arithmetic: the kinematics of the pair, the Maxwell update
@@ -12,6 +14,15 @@
 // (pair_forces.cc), which starts again from the committed state. The laws
 // are the inline functions the general loop calls (maxwell_sintering.h,
 // coulomb_friction.h, fast_math.h), written without branches for this.
+//
+// In the cold state (no bonds) about half of the listed pairs touch: full
+// lanes over the whole list lost to the general loop's early exit for the
+// pairs apart (69 against 64 ns a particle-step). apart_lanes therefore
+// computes only the overlap of every pair, settles the pairs apart and
+// compacts the touching ones; touching_lanes runs the Kelvin-Voigt law on
+// those, and take_touching_results (integration.cc) copies the results to
+// the contacts, with one thread adding the forces to the particles in
+// contact order (docs/model.md section 6.6).
 //
 // Compiled without FMA contraction (dem/CMakeLists.txt): the vector body
 // and the scalar remainder of a loop then round every operation alike, so
