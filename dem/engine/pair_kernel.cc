@@ -58,6 +58,18 @@ namespace hotpress::dem
       double              *spring_force; ///< F_M of each bond, for fading_lanes (scratch)
       double *fx, *fy, *fz, *cx, *cy, *cz, *li, *lj, *fn, *sx, *sy, *sz;
     };
+    /// The arrays of the particle store and the pair list the kernel works on.
+    KernelArrays kernel_arrays(ParticleStore &Pp, PairContacts &P, std::uint8_t *done, double *spring_force)
+    {
+      MaxwellStore &M = P.maxwell;
+      return {Pp.x.data(), Pp.y.data(), Pp.z.data(), Pp.vx.data(), Pp.vy.data(), Pp.vz.data(), Pp.wx.data(),
+              Pp.wy.data(), Pp.wz.data(), Pp.r.data(), P.i.data(), P.j.data(), P.sqrt_R0.data(), P.m_star.data(),
+              P.flags.data(), done, M.delta_v.data(), M.delta_e.data(), M.neck.data(), M.delta_max.data(),
+              M.neck_law.data(), M.capped.data(), spring_force, P.fx.data(), P.fy.data(), P.fz.data(),
+              P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(), P.lj.data(), P.fn.data(), P.sx.data(),
+              P.sy.data(), P.sz.data()};
+    }
+
     struct KernelConstants
     {
       double                  dt, E_star, G_star, sqrt_s, s, D_eff, w_act;
@@ -294,16 +306,7 @@ namespace hotpress::dem
     kernel_touching_.resize(n_pairs);
     for (auto &v : kernel_results_)
       v.resize(n_pairs);
-    ParticleStore &Pp = particles_;
-    PairContacts  &P  = pairs_;
-    MaxwellStore  &M  = P.maxwell;
-    const KernelArrays A{Pp.x.data(), Pp.y.data(), Pp.z.data(), Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
-                         Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(), P.i.data(), P.j.data(),
-                         P.sqrt_R0.data(), P.m_star.data(), P.flags.data(), kernel_done_.data(),
-                         M.delta_v.data(), M.delta_e.data(), M.neck.data(), M.delta_max.data(),
-                         M.neck_law.data(), M.capped.data(), nullptr, P.fx.data(),
-                         P.fy.data(), P.fz.data(), P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(),
-                         P.lj.data(), P.fn.data(), P.sx.data(), P.sy.data(), P.sz.data()};
+    const KernelArrays    A = kernel_arrays(particles_, pairs_, kernel_done_.data(), nullptr);
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
@@ -328,16 +331,7 @@ namespace hotpress::dem
     const std::size_t n_pairs = pairs_.size();
     kernel_done_.resize(n_pairs);
     kernel_spring_force_.resize(n_pairs);
-    ParticleStore     &Pp = particles_;
-    PairContacts      &P  = pairs_;
-    MaxwellStore      &M  = P.maxwell;
-    const KernelArrays A{Pp.x.data(), Pp.y.data(), Pp.z.data(), Pp.vx.data(), Pp.vy.data(), Pp.vz.data(),
-                         Pp.wx.data(), Pp.wy.data(), Pp.wz.data(), Pp.r.data(), P.i.data(), P.j.data(),
-                         P.sqrt_R0.data(), P.m_star.data(), P.flags.data(), kernel_done_.data(),
-                         M.delta_v.data(), M.delta_e.data(), M.neck.data(), M.delta_max.data(),
-                         M.neck_law.data(), M.capped.data(), kernel_spring_force_.data(), P.fx.data(),
-                         P.fy.data(), P.fz.data(), P.cx.data(), P.cy.data(), P.cz.data(), P.li.data(),
-                         P.lj.data(), P.fn.data(), P.sx.data(), P.sy.data(), P.sz.data()};
+    const KernelArrays A = kernel_arrays(particles_, pairs_, kernel_done_.data(), kernel_spring_force_.data());
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     const bool flowing = diffusion_active_, fading = activation_reached_ < 1.0;

@@ -559,6 +559,42 @@ TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
   EXPECT_NEAR(V1 / M1, 1.0, 1e-5) << "solid volume kept with a sweep every step";
 }
 
+namespace
+{
+  /// A cold packing of 200 particles pressed by the general loops for 200
+  /// steps, then one step more from that same state by three systems: the
+  /// general loops on one thread, the kernels on one and on two threads.
+  std::vector<std::unique_ptr<DemSystem>> one_pressed_step_three_ways()
+  {
+    const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
+    auto make = [&](const bool kernel, const int threads) {
+      DemParameters p;
+      p.sintering.enabled         = false;
+      p.integration.threads       = threads;
+      p.integration.vector_kernel = kernel;
+      return std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
+    };
+    const auto press = [](DemSystem &s, const int steps) {
+      for (int k = 0; k < steps; ++k)
+        {
+          s.walls().v_top = -2e-8;
+          s.step(0.05);
+        }
+    };
+    auto base = make(false, 1);
+    press(*base, 200);
+    const DemSystem::State state = base->save_state();
+    std::vector<std::unique_ptr<DemSystem>> runs;
+    for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
+      {
+        runs.push_back(make(kernel, threads));
+        runs.back()->restore_state(state);
+        press(*runs.back(), 1);
+      }
+    return runs;
+  }
+} // namespace
+
 // The contact kernel (pair_kernel.cc) against the general loop: the same
 // laws on vector lanes, other rounding. A packing pressed cold, then hot
 // through the smooth activation (the bonds' fading friction spring) and
@@ -571,35 +607,9 @@ TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
 // sets are the same, and two threads give the same bits as one.
 TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
 {
-  const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
-  auto make = [&](const bool kernel, const int threads) {
-    DemParameters p;
-    p.sintering.enabled         = false;
-    p.integration.threads       = threads;
-    p.integration.vector_kernel = kernel;
-    return std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
-  };
-  const auto press = [](DemSystem &s, const int steps) {
-    for (int k = 0; k < steps; ++k)
-      {
-        s.walls().v_top = -2e-8;
-        s.step(0.05);
-      }
-  };
-  // the same state for all three: the packing pressed by the scalar loop, then
-  // copied, one step each
-  auto base = make(false, 1);
-  press(*base, 200);
-  const DemSystem::State state = base->save_state();
+  const auto  runs     = one_pressed_step_three_ways();
   std::size_t touching = 0;
   double      worst = 0.0, scale = 0.0;
-  std::vector<std::unique_ptr<DemSystem>> runs;
-  for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
-    {
-      runs.push_back(make(kernel, threads));
-      runs.back()->restore_state(state);
-      press(*runs.back(), 1);
-    }
   for (unsigned w = 0; w < n_walls; ++w)
     {
       const WallContacts &a = runs[0]->wall_contacts(w), &b = runs[1]->wall_contacts(w), &c = runs[2]->wall_contacts(w);
@@ -631,31 +641,7 @@ TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
 // agree to rounding, and two threads give the same bits as one.
 TEST(DemSystem, ColdKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
 {
-  const std::vector<Ball> balls = random_cloud(200, 7, 18e-6, 25e-6);
-  auto make = [&](const bool kernel, const int threads) {
-    DemParameters p;
-    p.sintering.enabled         = false;
-    p.integration.threads       = threads;
-    p.integration.vector_kernel = kernel;
-    return std::make_unique<DemSystem>(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
-  };
-  const auto press = [](DemSystem &s, const int steps) {
-    for (int k = 0; k < steps; ++k)
-      {
-        s.walls().v_top = -2e-8;
-        s.step(0.05);
-      }
-  };
-  auto base = make(false, 1);
-  press(*base, 200);
-  const DemSystem::State state = base->save_state();
-  std::vector<std::unique_ptr<DemSystem>> runs;
-  for (const auto &[kernel, threads] : {std::pair{false, 1}, std::pair{true, 1}, std::pair{true, 2}})
-    {
-      runs.push_back(make(kernel, threads));
-      runs.back()->restore_state(state);
-      press(*runs.back(), 1);
-    }
+  const auto runs = one_pressed_step_three_ways();
   const PairContacts &a = runs[0]->pairs(), &b = runs[1]->pairs(), &c = runs[2]->pairs();
   ASSERT_EQ(a.size(), b.size());
   std::size_t touching = 0, springs = 0;
