@@ -266,7 +266,17 @@ namespace hotpress::dem
           sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
       }
     compute_wall_forces(dt);
-    scatter ? add_wall_forces() : gather_forces();
+    if (scatter)
+      add_wall_forces();
+    else if (threads_ == 1)
+      {
+        // the bonds' kernel with one thread: the per-contact forces scattered
+        // in contact order (cheaper than the per-particle gather, the same bits)
+        scatter_pair_forces();
+        add_wall_forces();
+      }
+    else
+      gather_forces();
     integrate(dt);
     if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
         counters_.steps % parameters_.sintering.mass_conservation_interval == 0)

@@ -254,6 +254,9 @@ namespace hotpress::dem
     void add_wall_forces();
     void sum_wall_reactions();
     void gather_forces();
+    /// One thread: the per-contact forces added to the particles in contact
+    /// order, the particles' sums as gather_forces forms them (integration.cc).
+    void scatter_pair_forces();
     void integrate(double dt);
     void conserve_mass();
 

@@ -12,6 +12,48 @@
 
 namespace hotpress::dem
 {
+  namespace
+  {
+    /// One thread adding contact forces to the particles in contact order:
+    /// the list is sorted by (i, j), i < j, so consecutive contacts mostly
+    /// share their particle i, whose sums stay in registers until i changes
+    /// (no chain of stores and reloads through memory); each sum takes the
+    /// contributions in the same order as gather_forces, so the bits agree.
+    struct ForceRun
+    {
+      explicit ForceRun(ParticleStore &p)
+        : FX(p.fx.data()), FY(p.fy.data()), FZ(p.fz.data()), TX(p.tx.data()), TY(p.ty.data()), TZ(p.tz.data())
+      {
+      }
+      /// Contact (i, j): force f on i and -f on j, torques l_i c and l_j c.
+      void add(const std::uint32_t i, const std::uint32_t j, const double fx, const double fy, const double fz,
+               const double cx, const double cy, const double cz, const double li, const double lj)
+      {
+        if (i != p)
+          {
+            flush();
+            p = i, Fx = FX[i], Fy = FY[i], Fz = FZ[i], Tx = TX[i], Ty = TY[i], Tz = TZ[i];
+          }
+        Fx += fx, Fy += fy, Fz += fz;
+        Tx += li * cx, Ty += li * cy, Tz += li * cz;
+        FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz; // (j > i: never the particle in registers)
+        TX[j] += lj * cx, TY[j] += lj * cy, TZ[j] += lj * cz;
+      }
+      void flush()
+      {
+        if (p != none)
+          FX[p] = Fx, FY[p] = Fy, FZ[p] = Fz, TX[p] = Tx, TY[p] = Ty, TZ[p] = Tz;
+        p = none;
+      }
+
+    private:
+      static constexpr std::uint32_t none = ~std::uint32_t(0);
+      double *__restrict FX, *__restrict FY, *__restrict FZ, *__restrict TX, *__restrict TY, *__restrict TZ;
+      std::uint32_t p  = none;
+      double        Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+    };
+  } // namespace
+
   void DemSystem::gather_forces()
   {
     ParticleStore      &Pp = particles_;
@@ -54,33 +96,46 @@ namespace hotpress::dem
   {
     ParticleStore &Pp = particles_;
     PairContacts  &P  = pairs_;
-    double *__restrict FX = Pp.fx.data(), *__restrict FY = Pp.fy.data(), *__restrict FZ = Pp.fz.data();
-    double *__restrict TX = Pp.tx.data(), *__restrict TY = Pp.ty.data(), *__restrict TZ = Pp.tz.data();
-    const auto &R = kernel_results_;
+    const auto    &R  = kernel_results_;
     const double *fx = R[0].data() + offset, *fy = R[1].data() + offset, *fz = R[2].data() + offset,
                  *cx = R[3].data() + offset, *cy = R[4].data() + offset, *cz = R[5].data() + offset,
                  *li = R[6].data() + offset, *lj = R[7].data() + offset, *fn = R[8].data() + offset,
                  *sx = R[9].data() + offset, *sy = R[10].data() + offset, *sz = R[11].data() + offset;
-    for (std::size_t m = 0; m < n; ++m)
+    if (!scatter)
       {
-        const std::uint32_t k = touching[m];
-        P.sx[k] = sx[m], P.sy[k] = sy[m], P.sz[k] = sz[m], P.fn[k] = fn[m];
-        if (scatter)
+        for (std::size_t m = 0; m < n; ++m)
           {
-            // as gather_forces sums them: contacts in increasing order, walls after
-            const std::uint32_t i = P.i[k], j = P.j[k];
-            FX[i] += fx[m], FY[i] += fy[m], FZ[i] += fz[m];
-            TX[i] += li[m] * cx[m], TY[i] += li[m] * cy[m], TZ[i] += li[m] * cz[m];
-            FX[j] -= fx[m], FY[j] -= fy[m], FZ[j] -= fz[m];
-            TX[j] += lj[m] * cx[m], TY[j] += lj[m] * cy[m], TZ[j] += lj[m] * cz[m];
-          }
-        else
-          {
+            const std::uint32_t k = touching[m];
+            P.sx[k] = sx[m], P.sy[k] = sy[m], P.sz[k] = sz[m], P.fn[k] = fn[m];
             P.fx[k] = fx[m], P.fy[k] = fy[m], P.fz[k] = fz[m];
             P.cx[k] = cx[m], P.cy[k] = cy[m], P.cz[k] = cz[m];
             P.li[k] = li[m], P.lj[k] = lj[m];
           }
+        return;
       }
+    // as gather_forces sums them: contacts in increasing order, walls after;
+    // the sums of the particle i a run of contacts shares in registers
+    ForceRun run(Pp);
+    for (std::size_t m = 0; m < n; ++m)
+      {
+        const std::uint32_t k = touching[m];
+        P.sx[k] = sx[m], P.sy[k] = sy[m], P.sz[k] = sz[m], P.fn[k] = fn[m];
+        run.add(P.i[k], P.j[k], fx[m], fy[m], fz[m], cx[m], cy[m], cz[m], li[m], lj[m]);
+      }
+    run.flush();
+  }
+
+  void DemSystem::scatter_pair_forces()
+  {
+    ParticleStore      &Pp = particles_;
+    const PairContacts &P  = pairs_;
+    for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
+      std::fill(v->begin(), v->end(), 0.0);
+    // (the contacts apart hold zeros, as in the gather)
+    ForceRun run(Pp);
+    for (std::size_t k = 0; k < P.size(); ++k)
+      run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k], P.cx[k], P.cy[k], P.cz[k], P.li[k], P.lj[k]);
+    run.flush();
   }
 
   namespace
