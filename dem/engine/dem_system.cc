@@ -265,7 +265,8 @@ namespace hotpress::dem
         else
           sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
       }
-    compute_wall_forces(dt);
+    if (!kernel_pass_) // (the kernels take the walls in their region)
+      compute_wall_forces(dt);
     if (scatter)
       add_wall_forces();
     else if (threads_ == 1)
@@ -275,9 +276,8 @@ namespace hotpress::dem
         scatter_pair_forces();
         add_wall_forces();
       }
-    else
-      gather_forces();
-    integrate(dt);
+    // (several threads: gathered per particle by each thread before it moves them)
+    integrate(dt, threads_ > 1);
     if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
         counters_.steps % parameters_.sintering.mass_conservation_interval == 0)
       conserve_mass(); // radii grow for the lens volumes the flow made (docs/model.md §4)

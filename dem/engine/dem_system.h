@@ -250,14 +250,23 @@ namespace hotpress::dem
     /// with 'vector kernel' by compute_wall_kernel.
     void compute_wall_forces(double dt);
     /// The contacts of wall @p w on vector lanes (wall_kernel.cc).
-    void compute_wall_kernel(unsigned w, double dt);
+    /// (its contacts [begin, end): one thread's share)
+    void compute_wall_kernel(unsigned w, double dt, std::size_t begin, std::size_t end);
+    /// Thread t of T: its share of every wall's contacts on vector lanes
+    /// (called inside a region: compute_wall_forces, or the contact kernels'
+    /// own, which take the walls with the pairs).
+    void compute_wall_kernel_shares(double dt, int t, int T);
     void add_wall_forces();
     void sum_wall_reactions();
-    void gather_forces();
+    /// The forces of particles [begin, end) from their contacts' buffers and
+    /// the walls', in contact order, walls after (integration.cc).
+    void gather_forces(std::size_t begin, std::size_t end);
     /// One thread: the per-contact forces added to the particles in contact
     /// order, the particles' sums as gather_forces forms them (integration.cc).
     void scatter_pair_forces();
-    void integrate(double dt);
+    /// The leapfrog update; @p gather: each thread gathers the forces of its
+    /// particles first (several threads).
+    void integrate(double dt, bool gather);
     void conserve_mass();
 
     ParticleStore  particles_;

@@ -1,6 +1,7 @@
 // DemSystem: the particle side of a step. With several threads every
 // particle gathers its contacts' forces in a fixed order (the same order in
-// which one thread scatters them, so both paths give the same bits); then
+// which one thread scatters them, so both paths give the same bits), each
+// thread for the particles it then moves; then
 // the explicit central-difference (leap-frog form of velocity Verlet)
 // update of velocities, spins and positions (docs/model.md §6).
 
@@ -54,41 +55,38 @@ namespace hotpress::dem
     };
   } // namespace
 
-  void DemSystem::gather_forces()
+  void DemSystem::gather_forces(const std::size_t begin, const std::size_t end)
   {
     ParticleStore      &Pp = particles_;
     const PairContacts &P  = pairs_;
-    const std::size_t   n  = Pp.size();
-    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, int) {
-      for (std::size_t p = begin; p < end; ++p)
-        {
-          double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-          for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
-            {
-              const std::uint32_t code = incidence_[e];
-              const std::uint32_t k    = code >> 1;
-              // p is i: force f, torque l_i c; p is j: force -f, torque l_j c.
-              // Selected, not branched (the side is unpredictable); x + (-1) f
-              // is x - f exactly, so the sums keep their bits.
-              const bool   is_j = (code & 1u) != 0;
-              const double sgn  = is_j ? -1.0 : 1.0, l = is_j ? P.lj[k] : P.li[k];
-              Fx += sgn * P.fx[k], Fy += sgn * P.fy[k], Fz += sgn * P.fz[k];
-              Tx += l * P.cx[k], Ty += l * P.cy[k], Tz += l * P.cz[k];
-            }
-          for (unsigned w = 0; w < n_walls; ++w)
-            {
-              const std::int32_t slot = wall_slot_[n_walls * p + w];
-              if (slot >= 0)
-                {
-                  const WallContacts &C = wall_[w];
-                  Fx += C.fx[slot], Fy += C.fy[slot], Fz += C.fz[slot];
-                  Tx += C.tx[slot], Ty += C.ty[slot], Tz += C.tz[slot];
-                }
-            }
-          Pp.fx[p] = Fx, Pp.fy[p] = Fy, Pp.fz[p] = Fz;
-          Pp.tx[p] = Tx, Pp.ty[p] = Ty, Pp.tz[p] = Tz;
-        }
-    });
+    for (std::size_t p = begin; p < end; ++p)
+      {
+        double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+        for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
+          {
+            const std::uint32_t code = incidence_[e];
+            const std::uint32_t k    = code >> 1;
+            // p is i: force f, torque l_i c; p is j: force -f, torque l_j c.
+            // Selected, not branched (the side is unpredictable); x + (-1) f
+            // is x - f exactly, so the sums keep their bits.
+            const bool   is_j = (code & 1u) != 0;
+            const double sgn  = is_j ? -1.0 : 1.0, l = is_j ? P.lj[k] : P.li[k];
+            Fx += sgn * P.fx[k], Fy += sgn * P.fy[k], Fz += sgn * P.fz[k];
+            Tx += l * P.cx[k], Ty += l * P.cy[k], Tz += l * P.cz[k];
+          }
+        for (unsigned w = 0; w < n_walls; ++w)
+          {
+            const std::int32_t slot = wall_slot_[n_walls * p + w];
+            if (slot >= 0)
+              {
+                const WallContacts &C = wall_[w];
+                Fx += C.fx[slot], Fy += C.fy[slot], Fz += C.fz[slot];
+                Tx += C.tx[slot], Ty += C.ty[slot], Tz += C.tz[slot];
+              }
+          }
+        Pp.fx[p] = Fx, Pp.fy[p] = Fy, Pp.fz[p] = Fz;
+        Pp.tx[p] = Tx, Pp.ty[p] = Ty, Pp.tz[p] = Tz;
+      }
   }
 
   void DemSystem::take_touching_results(const std::uint32_t *touching, const std::size_t n,
@@ -194,15 +192,20 @@ namespace hotpress::dem
     }
   } // namespace
 
-  void DemSystem::integrate(const double dt)
+  void DemSystem::integrate(const double dt, const bool gather)
   {
     const double tau_b = parameters_.integration.background_damping_time;
     const double decay = tau_b > 0.0 ? std::exp(-dt / tau_b) : 1.0; // background damping
-    // the largest displacement since the neighbour build, each thread's own, then the largest
+    // the largest displacement since the neighbour build, each thread's own,
+    // then the largest; with @p gather each thread first gathers the forces
+    // of the particles it then moves (one region: a particle's update needs
+    // its own forces only)
     displacement2_.resize(particles_.size());
     max_disp2_ = reduce_thread_shares(
       threads_, particles_.size(), 0.0,
       [&](const std::size_t begin, const std::size_t end) {
+        if (gather)
+          gather_forces(begin, end);
         return leapfrog(particles_, x_ref_.data(), y_ref_.data(), z_ref_.data(), displacement2_.data(), begin, end,
                         dt, gravity_, decay);
       },

@@ -312,7 +312,10 @@ namespace hotpress::dem
     auto &Rv = kernel_results_;
     // each thread its share of the list, compacted into its own part of
     // kernel_touching_ and of the results
-    for_thread_shares(scatter ? 1 : threads_, n_pairs, [&](const std::size_t begin, const std::size_t end, int) {
+    // (and the walls' contacts, in the same region)
+    for_each_thread(threads_, [&](const int t, const int T) {
+      compute_wall_kernel_shares(dt, t, T);
+      const auto [begin, end] = thread_share(n_pairs, t, T);
       std::uint32_t *touching = kernel_touching_.data() + begin;
       const std::size_t n = scatter ? apart_lanes<false>(A, begin, end, touching)
                                     : apart_lanes<true>(A, begin, end, touching);
@@ -343,7 +346,12 @@ namespace hotpress::dem
         fading_lanes(A, C, begin, end);
     };
     // each thread its share of the list, the same for both loops
-    for_thread_shares(threads_, n_pairs, run);
+    // (and the walls' contacts, in the same region)
+    for_each_thread(threads_, [&](const int t, const int T) {
+      compute_wall_kernel_shares(dt, t, T);
+      const auto [begin, end] = thread_share(n_pairs, t, T);
+      run(begin, end, t);
+    });
     std::uint64_t done = 0;
     for (const std::uint8_t d : kernel_done_)
       done += d;

@@ -19,21 +19,42 @@
 
 namespace hotpress::dem
 {
+  /// The share [begin, end) of [0, n) that thread t of T takes (OpenMP's
+  /// static schedule): n t / T to n (t + 1) / T.
+  struct ThreadShare
+  {
+    std::size_t begin, end;
+  };
+  inline ThreadShare thread_share(const std::size_t n, const int t, const int T)
+  {
+    return {n * std::size_t(t) / std::size_t(T), n * std::size_t(t + 1) / std::size_t(T)};
+  }
+
+  /// Calls each(t, T) once on each of @p threads threads (T their number) in
+  /// one OpenMP region, for several loops of one phase that need no barrier
+  /// between them (each thread its share of each, thread_share); with one
+  /// thread each(0, 1), directly.
+  template <class Each>
+  void for_each_thread(const int threads, const Each &each)
+  {
+    if (threads <= 1)
+      {
+        each(0, 1);
+        return;
+      }
+#pragma omp parallel num_threads(threads)
+    each(omp_get_thread_num(), omp_get_num_threads());
+  }
+
   /// Calls range(begin, end, t) for the share [begin, end) of thread t of
   /// @p threads over [0, n); with one thread range(0, n, 0), directly.
   template <class Range>
   void for_thread_shares(const int threads, const std::size_t n, const Range &range)
   {
-    if (threads <= 1)
-      {
-        range(std::size_t(0), n, 0);
-        return;
-      }
-#pragma omp parallel num_threads(threads)
-    {
-      const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
-      range(n * t / T, n * (t + 1) / T, int(t));
-    }
+    for_each_thread(threads, [&](const int t, const int T) {
+      const ThreadShare s = thread_share(n, t, T);
+      range(s.begin, s.end, t);
+    });
   }
 
   /// The values range(begin, end) returns for the shares of [0, n), combined

@@ -12,19 +12,30 @@
 
 namespace hotpress::dem
 {
+  void DemSystem::compute_wall_kernel_shares(const double dt, const int t, const int T)
+  {
+    for (unsigned w = 0; w < n_walls; ++w)
+      if (walls_.present[w] && wall_[w].size() > 0)
+        {
+          const ThreadShare s = thread_share(wall_[w].size(), t, T);
+          compute_wall_kernel(w, dt, s.begin, s.end);
+        }
+  }
+
   void DemSystem::compute_wall_forces(const double dt)
   {
     const ParticleStore &Pp = particles_;
+    if (parameters_.integration.vector_kernel)
+      {
+        // the same law on vector lanes (wall_kernel.cc); all walls in one region
+        for_each_thread(threads_, [&](const int t, const int T) { compute_wall_kernel_shares(dt, t, T); });
+        return;
+      }
     for (unsigned w = 0; w < n_walls; ++w)
       {
         WallContacts &C = wall_[w];
         if (!walls_.present[w] || C.size() == 0)
           continue;
-        if (parameters_.integration.vector_kernel)
-          {
-            compute_wall_kernel(w, dt); // the same law on vector lanes (wall_kernel.cc)
-            continue;
-          }
         const double      E_star = E_star_w_[w], G_star = G_star_w_[w];
         const KelvinVoigt law    = wall_law_[w];
         const DieWalls    W      = walls_;

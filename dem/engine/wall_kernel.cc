@@ -17,7 +17,6 @@
 // wall_kernel.vec.txt in the build directory.
 
 #include "dem/engine/dem_system.h"
-#include "dem/engine/thread_shares.h"
 
 #include <cmath>
 
@@ -95,7 +94,8 @@ namespace hotpress::dem
     }
   } // namespace
 
-  void DemSystem::compute_wall_kernel(const unsigned w, const double dt)
+  void DemSystem::compute_wall_kernel(const unsigned w, const double dt, const std::size_t begin,
+                                      const std::size_t end)
   {
     const ParticleStore &Pp = particles_;
     WallContacts        &C  = wall_[w];
@@ -106,9 +106,6 @@ namespace hotpress::dem
                        C.tz.data(), C.fn.data(), C.kn.data(), C.ft_axial.data()};
     const auto lanes = w == die_wall ? wall_lanes<die_wall> : w == bottom_punch ? wall_lanes<bottom_punch>
                                                                                 : wall_lanes<top_punch>;
-    const DieWalls W = walls_;
-    for_thread_shares(threads_, C.size(), [&](const std::size_t begin, const std::size_t end, int) {
-      lanes(A, W, wall_law_[w], E_star_w_[w], G_star_w_[w], dt, begin, end);
-    });
+    lanes(A, walls_, wall_law_[w], E_star_w_[w], G_star_w_[w], dt, begin, end);
   }
 } // namespace hotpress::dem
