@@ -329,6 +329,10 @@ namespace hotpress::dem
     std::vector<std::uint32_t> kernel_touching_; ///< the touching contacts of the cold kernel, per thread share
     std::array<std::vector<double>, 12> kernel_results_; ///< their results by place in kernel_touching_
     bool                      kernel_pass_ = false;
+    /// Whether bonds may hold friction springs (the activation interval ran
+    /// or a state was restored): the bonds' kernel clears them once after it
+    /// (pair_kernel.cc; scratch, not state).
+    bool                      bond_springs_set_ = true;
     // scratch of conserve_mass() (not state)
     std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
     std::vector<std::uint8_t> exhausted_;

@@ -160,10 +160,19 @@ namespace hotpress::dem
               A.delta_v[k] = dv, A.delta_e[k] = de, A.neck[k] = nk, A.delta_max[k] = dm;
               A.neck_law[k] = nl, A.capped[k] = cap;
               if constexpr (Fading)
-                A.spring_force[k] = res.spring_force;
+                {
+                  A.spring_force[k] = res.spring_force;
+                  store_force(A, k, c, res.normal_force, 0.0, 0.0, 0.0);
+                }
               else
-                A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0; // a bond has no friction spring
-              store_force(A, k, c, res.normal_force, 0.0, 0.0, 0.0);
+                {
+                  // the normal force alone: a bond's friction spring and its
+                  // torque arms' products c = n x F_t hold zeros here
+                  // (compute_pair_kernel), which it need not write again
+                  const double Fn = res.normal_force;
+                  A.fn[k] = Fn;
+                  A.fx[k] = -Fn * c.nx, A.fy[k] = -Fn * c.ny, A.fz[k] = -Fn * c.nz;
+                }
             }
         }
     }
@@ -338,6 +347,24 @@ namespace hotpress::dem
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     const bool flowing = diffusion_active_, fading = activation_reached_ < 1.0;
+    // Once the smooth activation has ended a bond has no friction spring and
+    // no tangential force, and the kernel leaves the zeros of its spring
+    // and of c = n x F_t as they are (memory traffic: the list exceeds the
+    // cache). They are zeros where the general loop bonds a contact or
+    // computed a bond then, and after a neighbour rebuild (c is not carried
+    // over); the fading springs of the activation interval are cleared at
+    // the first step after it, and after a restore (a no-op unless the state
+    // came from the interval: the same bits as the run that was saved).
+    if (fading)
+      bond_springs_set_ = true;
+    else if (bond_springs_set_)
+      {
+        PairContacts &P = pairs_;
+        for (std::size_t k = 0; k < n_pairs; ++k)
+          if (P.flags[k] & PairContacts::bonded)
+            P.sx[k] = P.sy[k] = P.sz[k] = P.cx[k] = P.cy[k] = P.cz[k] = 0.0;
+        bond_springs_set_ = false;
+      }
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
     const auto run     = [&](const std::size_t begin, const std::size_t end, int) {
