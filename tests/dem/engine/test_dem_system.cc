@@ -694,15 +694,17 @@ TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
   {
     std::vector<double> x, z;
     std::uint64_t       kernel_bonds = 0, bonded = 0;
+    std::size_t         bond_springs = 0; ///< bonds with a friction spring or torque product left
   };
-  auto run = [&](const bool kernel, const int threads, const double T_hot) {
+  // 100 cold steps, then T_mid for 150 steps and T_hot for 150
+  auto run = [&](const bool kernel, const int threads, const double T_mid, const double T_hot) {
     DemParameters p;
     p.integration.threads       = threads;
     p.integration.vector_kernel = kernel;
     DemSystem s(make_specimen(balls, 16e-6, 0.0, 18e-6), material::PowderMaterial{}, p);
     for (int k = 0; k < 400; ++k)
       {
-        s.set_temperature(k < 100 ? 300.0 : T_hot);
+        s.set_temperature(k < 100 ? 300.0 : k < 250 ? T_mid : T_hot);
         s.walls().v_top = -2e-8;
         s.step(0.05);
       }
@@ -710,21 +712,34 @@ TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
     r.x = s.particles().x, r.z = s.particles().z;
     r.kernel_bonds = s.counters().kernel_bonds;
     r.bonded       = measure(s).bonded;
+    const PairContacts &P = s.pairs();
+    for (std::size_t k = 0; k < P.size(); ++k)
+      r.bond_springs += (P.flags[k] & PairContacts::bonded) &&
+                        (P.sx[k] != 0.0 || P.sy[k] != 0.0 || P.sz[k] != 0.0 || P.cx[k] != 0.0 ||
+                         P.cy[k] != 0.0 || P.cz[k] != 0.0);
     return r;
   };
-  // w < 1 (75 K into the 150 K activation interval) and w = 1
-  for (const double T_hot : {m.activation_temperature + 75.0, m.activation_temperature + 300.0})
+  // w < 1 (75 K into the 150 K activation interval), w = 1 at once, and w < 1
+  // then w = 1 (the fading springs cleared once the interval has ended)
+  const double T_act = m.activation_temperature;
+  for (const auto &[T_mid, T_hot] : {std::pair{T_act + 75.0, T_act + 75.0}, std::pair{T_act + 300.0, T_act + 300.0},
+                                      std::pair{T_act + 75.0, T_act + 300.0}})
     {
-      const Run one = run(true, 1, T_hot), two = run(true, 2, T_hot), general = run(false, 1, T_hot);
+      const Run one = run(true, 1, T_mid, T_hot), two = run(true, 2, T_mid, T_hot), general = run(false, 1, T_mid, T_hot);
+      if (T_hot > T_act + 150.0)
+        {
+          EXPECT_EQ(one.bond_springs, 0u) << "after the activation interval a bond has no friction spring";
+          EXPECT_EQ(general.bond_springs, 0u);
+        }
       ASSERT_GT(one.bonded, 20u) << "the packing sintered";
       EXPECT_GT(one.kernel_bonds, 300u * one.bonded / 2) << "the kernel took the bonds";
       EXPECT_EQ(general.kernel_bonds, 0u);
-      EXPECT_EQ(one.x, two.x) << "bitwise, T = " << T_hot;
-      EXPECT_EQ(one.z, two.z) << "bitwise, T = " << T_hot;
+      EXPECT_EQ(one.x, two.x) << "bitwise, T = " << T_mid << ", " << T_hot;
+      EXPECT_EQ(one.z, two.z) << "bitwise, T = " << T_mid << ", " << T_hot;
       double worst = 0.0;
       for (std::size_t p = 0; p < one.z.size(); ++p)
         worst = std::max({worst, std::fabs(one.z[p] - general.z[p]), std::fabs(one.x[p] - general.x[p])});
-      EXPECT_LT(worst, 1e-13) << "m, T = " << T_hot << " (the particles are 2-8 um; measured 3.4e-14 with the walls' kernel, 1.2e-16 without)";
+      EXPECT_LT(worst, 1e-13) << "m, T = " << T_mid << ", " << T_hot << " (the particles are 2-8 um; measured 3.4e-14 with the walls' kernel, 1.2e-16 without)";
       EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
     }
 }
