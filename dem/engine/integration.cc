@@ -40,6 +40,17 @@ namespace hotpress::dem
         FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz; // (j > i: never the particle in registers)
         TX[j] += lj * cx, TY[j] += lj * cy, TZ[j] += lj * cz;
       }
+      /// The same without torque (c = 0).
+      void add(const std::uint32_t i, const std::uint32_t j, const double fx, const double fy, const double fz)
+      {
+        if (i != p)
+          {
+            flush();
+            p = i, Fx = FX[i], Fy = FY[i], Fz = FZ[i], Tx = TX[i], Ty = TY[i], Tz = TZ[i];
+          }
+        Fx += fx, Fy += fy, Fz += fz;
+        FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz;
+      }
       void flush()
       {
         if (p != none)
@@ -129,10 +140,16 @@ namespace hotpress::dem
     const PairContacts &P  = pairs_;
     for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
       std::fill(v->begin(), v->end(), 0.0);
-    // (the contacts apart hold zeros, as in the gather)
-    ForceRun run(Pp);
+    // (the contacts apart hold zeros, as in the gather; once the activation
+    // has ended a bond's torque products are zeros too, pair_kernel.cc, and
+    // adding them would leave every sum's bits as they are)
+    ForceRun   run(Pp);
+    const bool bond_torques = activation_reached_ < 1.0;
     for (std::size_t k = 0; k < P.size(); ++k)
-      run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k], P.cx[k], P.cy[k], P.cz[k], P.li[k], P.lj[k]);
+      if (bond_torques || !(P.flags[k] & PairContacts::bonded))
+        run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k], P.cx[k], P.cy[k], P.cz[k], P.li[k], P.lj[k]);
+      else
+        run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k]);
     run.flush();
   }
 
