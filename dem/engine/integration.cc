@@ -144,7 +144,7 @@ namespace hotpress::dem
     // has ended a bond's torque products are zeros too, pair_kernel.cc, and
     // adding them would leave every sum's bits as they are)
     ForceRun   run(Pp);
-    const bool bond_torques = activation_reached_ < 1.0;
+    const bool bond_torques = !kernel_pass_ || activation_reached_ < 1.0;
     for (std::size_t k = 0; k < P.size(); ++k)
       if (bond_torques || !(P.flags[k] & PairContacts::bonded))
         run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k], P.cx[k], P.cy[k], P.cz[k], P.li[k], P.lj[k]);
