@@ -16,7 +16,8 @@ hotpress="${BUILD_DIR:-build}/hotpress"
 # the run draws it at its end where it can; otherwise here (offscreen, xvfb-run without a display)
 [ -f "$out/snapshot.png" ] || "$hotpress" snapshot "$out"
 echo
-echo "main job done. Results in $root/$out:"
+case "$out" in /*) where="$out" ;; *) where="$root/$out" ;; esac
+echo "main job done. Results in $where:"
 echo "  history.csv   the curves (density, stresses, shrinkages, tooling) every 30 s"
 echo "  summary.json  the key results, the model against the measured densities, timings"
 echo "  plots/*.png   density/temperature/pressure, rate, shrinkage, stresses, travel, tooling"
