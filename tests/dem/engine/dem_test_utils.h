@@ -3,7 +3,9 @@
 
 #include "dem/engine/dem_system.h"
 #include "dem/engine/measurements.h"
+#include "dem/specimen/random.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace hotpress::dem::testing
@@ -44,5 +46,17 @@ namespace hotpress::dem::testing
   {
     const Measurements m = measure(s);
     return m.kinetic_energy + m.elastic_energy;
+  }
+
+  /// n spheres of radius 1.2..2.4 um at random in a box of width w (centred
+  /// on the axis) and height h above z = 0 (a loose cloud for a die).
+  inline std::vector<Ball> random_cloud(const int n, const std::uint64_t seed, const double w, const double h)
+  {
+    Random            rng(seed);
+    std::vector<Ball> balls;
+    for (int k = 0; k < n; ++k)
+      balls.push_back({w * (rng.uniform() - 0.5), w * (rng.uniform() - 0.5), h * rng.uniform(),
+                       1.2e-6 + 1.2e-6 * rng.uniform()});
+    return balls;
   }
 } // namespace hotpress::dem::testing
