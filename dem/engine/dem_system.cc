@@ -244,40 +244,36 @@ namespace hotpress::dem
     // (the contacts that are not bonds, bonds breaking now), both storing
     // per-contact forces. Every path sums a particle's contacts in the same
     // fixed order.
-    const bool sinter  = maxwell_ && !pairs_.maxwell.empty();
-    kernel_pass_       = pair_kernel_applies(sinter);
-    const bool cold_kernel = kernel_pass_ && !sinter;
-    const bool scatter = threads_ == 1 && (!kernel_pass_ || cold_kernel);
-    if (scatter)
+    const bool sinter = maxwell_ && !pairs_.maxwell.empty();
+    kernel_pass_      = pair_kernel_applies(sinter);
+    const bool one    = threads_ == 1;
+    if (one) // (the particles' sums start from zero)
       {
         ParticleStore &Pp = particles_;
         for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
           std::fill(v->begin(), v->end(), 0.0);
       }
-    if (cold_kernel)
-      compute_cold_kernel(dt, scatter);
+    if (kernel_pass_ && !sinter)
+      compute_cold_kernel(dt, one); // (every contact; the walls in its region)
     else if (kernel_pass_)
-      compute_pair_kernel(dt);
-    if (!cold_kernel)
       {
-        if (scatter)
+        compute_pair_kernel(dt); // (the bonds; the walls in its region)
+        compute_pair_forces<true, false>(dt); // (the rest)
+        if (one) // scattered in contact order: cheaper than the gather, the same bits
+          scatter_pair_forces();
+      }
+    else
+      {
+        if (one)
           sinter ? compute_pair_forces<true, true>(dt) : compute_pair_forces<false, true>(dt);
         else
           sinter ? compute_pair_forces<true, false>(dt) : compute_pair_forces<false, false>(dt);
+        compute_wall_forces(dt);
       }
-    if (!kernel_pass_) // (the kernels take the walls in their region)
-      compute_wall_forces(dt);
-    if (scatter)
+    if (one)
       add_wall_forces();
-    else if (threads_ == 1)
-      {
-        // the bonds' kernel with one thread: the per-contact forces scattered
-        // in contact order (cheaper than the per-particle gather, the same bits)
-        scatter_pair_forces();
-        add_wall_forces();
-      }
     // (several threads: gathered per particle by each thread before it moves them)
-    integrate(dt, threads_ > 1);
+    integrate(dt, !one);
     if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
         counters_.steps % parameters_.sintering.mass_conservation_interval == 0)
       conserve_mass(); // radii grow for the lens volumes the flow made (docs/model.md §4)

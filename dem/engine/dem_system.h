@@ -261,8 +261,9 @@ namespace hotpress::dem
     /// The forces of particles [begin, end) from their contacts' buffers and
     /// the walls', in contact order, walls after (integration.cc).
     void gather_forces(std::size_t begin, std::size_t end);
-    /// One thread: the per-contact forces added to the particles in contact
-    /// order, the particles' sums as gather_forces forms them (integration.cc).
+    /// One thread with the bonds' kernel: the per-contact forces added to
+    /// the particles (zeroed before) in contact order, the particles' sums as
+    /// gather_forces forms them (integration.cc).
     void scatter_pair_forces();
     /// The leapfrog update; @p gather: each thread gathers the forces of its
     /// particles first (several threads).

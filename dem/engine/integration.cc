@@ -30,14 +30,8 @@ namespace hotpress::dem
       void add(const std::uint32_t i, const std::uint32_t j, const double fx, const double fy, const double fz,
                const double cx, const double cy, const double cz, const double li, const double lj)
       {
-        if (i != p)
-          {
-            flush();
-            p = i, Fx = FX[i], Fy = FY[i], Fz = FZ[i], Tx = TX[i], Ty = TY[i], Tz = TZ[i];
-          }
-        Fx += fx, Fy += fy, Fz += fz;
+        add(i, j, fx, fy, fz);
         Tx += li * cx, Ty += li * cy, Tz += li * cz;
-        FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz; // (j > i: never the particle in registers)
         TX[j] += lj * cx, TY[j] += lj * cy, TZ[j] += lj * cz;
       }
       /// The same without torque (c = 0).
@@ -49,7 +43,7 @@ namespace hotpress::dem
             p = i, Fx = FX[i], Fy = FY[i], Fz = FZ[i], Tx = TX[i], Ty = TY[i], Tz = TZ[i];
           }
         Fx += fx, Fy += fy, Fz += fz;
-        FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz;
+        FX[j] -= fx, FY[j] -= fy, FZ[j] -= fz; // (j > i: never the particle in registers)
       }
       void flush()
       {
@@ -138,13 +132,11 @@ namespace hotpress::dem
   {
     ParticleStore      &Pp = particles_;
     const PairContacts &P  = pairs_;
-    for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})
-      std::fill(v->begin(), v->end(), 0.0);
     // (the contacts apart hold zeros, as in the gather; once the activation
-    // has ended a bond's torque products are zeros too, pair_kernel.cc, and
-    // adding them would leave every sum's bits as they are)
+    // has ended the bonds' kernel leaves a bond's torque products at zero,
+    // pair_kernel.cc, and adding them would leave every sum's bits as they are)
     ForceRun   run(Pp);
-    const bool bond_torques = !kernel_pass_ || activation_reached_ < 1.0;
+    const bool bond_torques = activation_reached_ < 1.0;
     for (std::size_t k = 0; k < P.size(); ++k)
       if (bond_torques || !(P.flags[k] & PairContacts::bonded))
         run.add(P.i[k], P.j[k], P.fx[k], P.fy[k], P.fz[k], P.cx[k], P.cy[k], P.cz[k], P.li[k], P.lj[k]);

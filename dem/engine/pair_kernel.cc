@@ -367,17 +367,14 @@ namespace hotpress::dem
       }
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
-    const auto run     = [&](const std::size_t begin, const std::size_t end, int) {
-      bonds(A, C, begin, end);
-      if (fading)
-        fading_lanes(A, C, begin, end);
-    };
     // each thread its share of the list, the same for both loops
     // (and the walls' contacts, in the same region)
     for_each_thread(threads_, [&](const int t, const int T) {
       compute_wall_kernel_shares(dt, t, T);
       const auto [begin, end] = thread_share(n_pairs, t, T);
-      run(begin, end, t);
+      bonds(A, C, begin, end);
+      if (fading)
+        fading_lanes(A, C, begin, end);
     });
     std::uint64_t done = 0;
     for (const std::uint8_t d : kernel_done_)

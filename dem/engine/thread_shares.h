@@ -4,7 +4,7 @@
 // contiguous shares, one per thread (OpenMP's static schedule), and with one
 // thread a plain call outside any OpenMP region. libgomp starts and ends a
 // region with a futex system call even for a team of one (about 1 us; with
-// 5-6 regions a step, 3-4 % of a one-thread process run), so a one-thread
+// the 5-6 regions a step there were, 3-4 % of a one-thread process run), so a one-thread
 // run never enters one. The loops that use it compute every item on its own
 // (or reduce exactly: integer counts, maxima), so the results do not depend
 // on the shares. The callers write their loop over [begin, end) inside the
