@@ -74,6 +74,9 @@ namespace hotpress::run
     /// can flow, off from the last update before the activation temperature
     /// (docs/model.md section 6.6). Updated with the time step.
     void     update_equal_period();
+    /// The temperature at the next time-step update, t + n_dt dt [K]: the
+    /// look-ahead of the guards that act before T_act is reached.
+    double   next_update_temperature() const;
     void     finish_summary();
     Snapshot snapshot() const;
     void     restore(const Snapshot &sn);

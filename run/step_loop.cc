@@ -225,11 +225,8 @@ namespace hotpress::run
     // the driving force comes in, the packing rearranges at a pace of its own
     bool activating = false;
     if (stage == coupling::Stage::heating)
-      {
-        const double T_next = schedule_.temperature(L.t + in.time_step_interval * L.dt);
-        activating = T_next >= dem_->material().activation_temperature &&
-                     dem_->activation_weight(dem_->temperature()) < 1.0;
-      }
+      activating = next_update_temperature() >= dem_->material().activation_temperature &&
+                   dem_->activation_weight(dem_->temperature()) < 1.0;
     const double lowest  = hold ? in.loading_mass_scaling / in.mass_scaling : activating ? floor : 1.0;
     const double highest = hold || activating ? 1.0 : cap;
     if (hold && L.slow_flow_updates == 0)
@@ -275,10 +272,15 @@ namespace hotpress::run
       return;
     // frozen: no diffusion now, and the temperature stays below T_act until
     // the next update (the same look-ahead as the activation's guard)
-    const double T_next = schedule_.temperature(s_.loop.t + in.time_step_interval * s_.loop.dt);
-    const bool   frozen = !(dem_->effective_diffusivity() > 0.0) &&
-                        !(dem_->effective_diffusivity_at(T_next) > 0.0);
+    const bool frozen = !(dem_->effective_diffusivity() > 0.0) &&
+                        !(dem_->effective_diffusivity_at(next_update_temperature()) > 0.0);
     dem_->set_equal_period(frozen);
+  }
+
+  double ProcessRun::next_update_temperature() const
+  {
+    const auto &in = scene_.dem.dem.integration;
+    return schedule_.temperature(s_.loop.t + in.time_step_interval * s_.loop.dt);
   }
 
   /// Cheap checks every few steps: non-finite state, particles escaping.
