@@ -97,8 +97,8 @@ namespace hotpress::dem
     /// rests, under the kinetic/elastic guard of the slow-flow mass scaling
     /// with half the rest criterion as its bound (docs/model.md section 6.6).
     bool     load_hold_mass_scaling = true;
-    /// The bonds' forces by the contact kernel on vector lanes
-    /// (dem/engine/pair_kernel.cc), and the wall contacts' by theirs
+    /// The cold contacts' and the bonds' forces by the contact kernel on
+    /// vector lanes (dem/engine/pair_kernel.cc), and the wall contacts' by theirs
     /// (dem/engine/wall_kernel.cc); false: the general loops for every
     /// contact (the same laws, other rounding; for comparison).
     bool     vector_kernel = true;
