@@ -203,6 +203,9 @@ namespace hotpress::scene
                       "With mass conservation: time steps between two sweeps of the radius balance; each sweep\n"
                       "adds the growth of the steps since the last (docs/model.md section 4.8).");
     P::declare_choice(prm, "neck limit", "smaller particle", neck_limit_choices(), "The bound a_max on a neck:");
+    prm.declare_entry("bond separation limit [um]", "0.3", P::positive(100, "um"),
+                      "A bond whose particles' gap (centre distance less the radii) exceeds this breaks and\n"
+                      "its history is dropped (docs/model.md section 4.7); a flowing bond does not break by tension.");
     prm.declare_entry("activation interval [degC]", "150", P::non_negative(1e4, "degC"),
                       "Smooth activation (docs/model.md section 4.10): above T_act the diffusivity, the driving\n"
                       "force and the release of the friction springs come in over this interval,\n"
@@ -290,6 +293,7 @@ namespace hotpress::scene
     dem.sintering.mass_conservation_interval = unsigned(ps.integer("mass conservation interval"));
     dem.sintering.neck_limit           = neck_limit_choices().parse(ps.text("neck limit"));
     dem.sintering.activation_interval  = ps.number("activation interval [degC]");
+    dem.sintering.bond_separation_limit = units::micrometre(ps.number("bond separation limit [um]"));
     auto &i = dem.integration;
     i.mass_scaling            = pt.number("mass scaling");
     i.loading_mass_scaling    = std::min(pt.number("loading mass scaling"), i.mass_scaling);

@@ -86,6 +86,7 @@ namespace hotpress::dem
     double bond_strength   = 100.0e6;                 ///< sigma_b [Pa]
     double damping_ratio   = 0.3;                     ///< xi of the elastic rate
     NeckLimit neck_limit   = NeckLimit::smaller_particle;
+    double separation_limit = 0.3e-6;                 ///< gap that breaks a bond, at T0 [m]
   };
 
   class MaxwellSintering
@@ -111,6 +112,13 @@ namespace hotpress::dem
     double neck_cap(const double rbar, const double r_small) const
     {
       return p_.neck_limit == NeckLimit::reference ? max_neck(rbar) : r_small * half_sin_;
+    }
+    /// Whether a bond at overlap @p delta (< 0: a gap) is pulled apart beyond
+    /// the separation limit (scaled with r(T)/r0 = @p scale): it breaks and
+    /// its history is dropped (docs/model.md section 4.7).
+    bool pulled_apart(const double delta, const double scale) const
+    {
+      return -delta > p_.separation_limit * scale;
     }
     /// Tensile force that breaks the bond, sigma_b pi a^2 [N].
     double bond_capacity(const double a) const { return p_.bond_strength * M_PI * a * a; }
@@ -353,6 +361,9 @@ namespace hotpress::dem
       if (!(p.bond_strength >= 0.0))
         throw std::invalid_argument("MaxwellSintering: bond strength = " +
                                     std::to_string(p.bond_strength) + " Pa must be >= 0");
+      if (!(p.separation_limit > 0.0))
+        throw std::invalid_argument("MaxwellSintering: bond separation limit = " +
+                                    std::to_string(p.separation_limit) + " m must be > 0");
       if (!(p.damping_ratio >= 0.0 && p.damping_ratio <= 1.0))
         throw std::invalid_argument("MaxwellSintering: damping ratio = " +
                                     std::to_string(p.damping_ratio) + " must be in [0, 1]");

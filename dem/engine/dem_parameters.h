@@ -52,6 +52,10 @@ namespace hotpress::dem
     /// Smooth activation: the sintering law comes in over this interval above
     /// T_act [K] (docs/model.md §4); 0: at once at T_act (the reference).
     double    activation_interval = 150.0;
+    /// A bond whose particles' gap d - r_i - r_j exceeds this (at T0, scaled with
+    /// r(T)/r0) breaks and its history is dropped, as if the two had never
+    /// touched [m] (docs/model.md section 4.7).
+    double    bond_separation_limit = 0.3e-6;
   };
 
   struct IntegrationParameters

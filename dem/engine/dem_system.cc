@@ -136,7 +136,8 @@ namespace hotpress::dem
     if (parameters_.sintering.enabled)
       maxwell_ = std::make_unique<MaxwellSintering>(MaxwellSinteringParameters{
         material_.surface_energy, material_.dihedral_angle, material_.bond_strength,
-        parameters_.contact.damping_ratio, parameters_.sintering.neck_limit});
+        parameters_.contact.damping_ratio, parameters_.sintering.neck_limit,
+        parameters_.sintering.bond_separation_limit});
     temperature_ = -1.0; // force the first update
     set_temperature(material_.reference_temperature);
   }

@@ -336,6 +336,6 @@ namespace hotpress::dem
     bool                      bond_springs_set_ = true;
     // scratch of conserve_mass() (not state)
     std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
-    std::vector<std::uint8_t> exhausted_;
+    std::vector<std::uint8_t> exhausted_, regrown_; ///< (regrown_: the growth changed in this sweep)
   };
 } // namespace hotpress::dem

@@ -75,6 +75,7 @@ namespace hotpress::dem
                               double(parameters_.sintering.mass_conservation_interval);
     grown_.resize(n);
     exhausted_.assign(n, 0);
+    regrown_.assign(n, 0);
     lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
     // 1. each bond's lens at the distance of its viscous overlap, the mass
     //    share of particle i, the parts of the spheres' surfaces inside the other
@@ -141,8 +142,10 @@ namespace hotpress::dem
         P.growth[p] = r_new / r_mass;
         P.r[p]      = r_mass * P.growth[p];
         grown_[p]   = P.r[p] - r;
-        if (grown_[p] != 0.0)
-          any = true, max_dr = std::max(max_dr, std::fabs(grown_[p]));
+        // (the growth may change where the radius rounds to the same value:
+        // R* of its contacts follows the growth, as a rebuild computes it)
+        regrown_[p] = 1, any = true;
+        max_dr      = std::max(max_dr, std::fabs(grown_[p]));
       }
       return Share{any_exhausted, any, max_dr};
     }, [](const Share &a, const Share &b) {
@@ -159,9 +162,9 @@ namespace hotpress::dem
       for (std::size_t k = begin; k < end; ++k)
         {
           const std::uint32_t i = C.i[k], j = C.j[k];
-          const double        g = grown_[i] + grown_[j];
-          if (g != 0.0)
+          if (regrown_[i] | regrown_[j])
             {
+              const double g = grown_[i] + grown_[j];
               if (C.flags[k] & lost_volume)
                 {
                   C.maxwell.delta_v[k] += g * inv_s;

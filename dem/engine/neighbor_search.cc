@@ -9,6 +9,7 @@
 #include "dem/engine/dem_system.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <stdexcept>
 
@@ -179,7 +180,22 @@ namespace hotpress::dem
     const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
 
     // --- particle pairs, history carried over by merging the sorted lists ---
-    const std::vector<std::uint64_t> keys = find_pairs(Pp, skin, threads_);
+    std::vector<std::uint64_t> keys = find_pairs(Pp, skin, threads_);
+    // A bond is an interaction, not a proximity: it stays listed however far
+    // its law lets its particles flow apart, until the law breaks it. (Dropped
+    // by the search beyond the skin, it would break when a rebuild happens to
+    // come, and the results would depend on the skin and on the rebuilds.)
+    {
+      std::vector<std::uint64_t> bonds;
+      for (std::size_t k = 0; k < pairs_.size(); ++k)
+        if (pairs_.flags[k] & PairContacts::bonded)
+          bonds.push_back(pair_key(pairs_.i[k], pairs_.j[k]));
+      std::vector<std::uint64_t> all;
+      all.reserve(keys.size() + bonds.size());
+      std::set_union(keys.begin(), keys.end(), bonds.begin(), bonds.end(), std::back_inserter(all));
+      if (all.size() != keys.size())
+        keys.swap(all);
+    }
     PairContacts old = std::move(pairs_);
     PairContacts &P  = pairs_;
     P = PairContacts{};
@@ -198,13 +214,9 @@ namespace hotpress::dem
         // R* of the reference radii with their growth (docs/model.md section 4.8)
         P.sqrt_R0[k] = Pp.sqrt_reference_reduced_radius(i, j);
         P.m_star[k]  = Pp.pair_effective_mass(i, j);
-        // advance through old pairs that disappeared (bonded ones count as broken)
+        // advance through old pairs that disappeared (apart beyond the skin, no bond)
         while (o < old.size() && pair_key(old.i[o], old.j[o]) < keys[k])
-          {
-            if (old.flags[o] & PairContacts::bonded)
-              ++counters_.bonds_broken;
-            ++o;
-          }
+          ++o;
         if (o < old.size() && pair_key(old.i[o], old.j[o]) == keys[k])
           {
             P.sx[k] = old.sx[o], P.sy[k] = old.sy[o], P.sz[k] = old.sz[o];
@@ -215,9 +227,6 @@ namespace hotpress::dem
             ++o;
           }
       }
-    for (; o < old.size(); ++o)
-      if (old.flags[o] & PairContacts::bonded)
-        ++counters_.bonds_broken;
 
     // --- incidence (CSR): each particle's contacts in increasing pair order ---
     incidence_start_.assign(n + 1, 0);

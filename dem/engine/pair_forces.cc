@@ -54,7 +54,11 @@ namespace hotpress::dem
           const std::uint32_t  i = P.i[k], j = P.j[k];
           const PairSeparation sep = pair_separation({X[i], Y[i], Z[i]}, R[i], {X[j], Y[j], Z[j]}, R[j]);
           std::uint8_t flags = P.flags[k];
-          const bool   was_bonded = Sintering && (flags & PairContacts::bonded);
+          bool was_bonded = Sintering && (flags & PairContacts::bonded);
+          // a bond pulled apart beyond the separation limit breaks (docs/model.md
+          // section 4.7): like a contact out of touch, its history is forgotten
+          if (was_bonded && sep.separated() && maxwell->pulled_apart(sep.overlap(), s))
+            was_bonded = false, ++broken_count;
           if (!was_bonded && sep.separated())
             {
               // out of contact: history is forgotten (a new contact starts afresh)

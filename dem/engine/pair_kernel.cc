@@ -151,7 +151,9 @@ namespace hotpress::dem
             law.step_fields(dv, de, nk, dm, nl, cap, c.delta, c.vn, dt, E_star, sqrt_R, rbar,
                             law.neck_cap(rbar, std::min(A.r[i], A.r[j])), m_star, D_eff, Flowing, s,
                             C.w_act);
-          const bool done = bonded & !law.breaks(nk, cap, res, Flowing, s);
+          // (a bond pulled apart beyond the separation limit, or breaking by
+          // tension, goes to the general loop)
+          const bool done = bonded & !law.breaks(nk, cap, res, Flowing, s) & !law.pulled_apart(c.delta, s);
           A.done[k]       = done; // (every lane: the general loop takes the rest)
           if (done)
             {

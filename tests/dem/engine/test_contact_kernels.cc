@@ -198,7 +198,10 @@ TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
       double worst = 0.0;
       for (std::size_t p = 0; p < one.z.size(); ++p)
         worst = std::max({worst, std::fabs(one.z[p] - general.z[p]), std::fabs(one.x[p] - general.x[p])});
-      EXPECT_LT(worst, 1e-13) << "m, T = " << T_mid << ", " << T_hot << " (the particles are 2-8 um; measured 3.4e-14 with the walls' kernel, 1.2e-16 without)";
+      // (the paths round apart by ~1e-16 m; a bond whose gap crosses the
+      // separation limit then breaks a step apart in the two, and the
+      // packing's rearrangement carries that on: measured up to 4.9e-12 m)
+      EXPECT_LT(worst, 2e-11) << "m, T = " << T_mid << ", " << T_hot << " (the particles are 2-8 um)";
       EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
     }
 }

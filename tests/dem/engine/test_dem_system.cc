@@ -548,3 +548,97 @@ TEST(DemSystem, MassConservationSweepsEveryIntervalSteps)
   EXPECT_NEAR(V10 / M10, 1.0, 1e-4) << "solid volume kept with a sweep every 10 steps";
   EXPECT_NEAR(V1 / M1, 1.0, 1e-5) << "solid volume kept with a sweep every step";
 }
+
+TEST(DemSystem, ABondPulledApartBreaksAtTheSeparationLimitWhateverTheSkin)
+{
+  // Two bonded spheres, hot (a flowing bond: its tension relaxes and never
+  // breaks it), pulled apart at a constant speed: the bond breaks when the
+  // gap passes the separation limit, not when a neighbour rebuild happens to
+  // find the pair beyond the skin.
+  const material::PowderMaterial m;
+  const double                   r = 2e-6, v = 1e-7, dt = 0.01; // the gap opens by 2 nm a step
+  struct Break
+  {
+    int           step = -1;
+    double        gap  = 0.0;
+    std::uint64_t rebuilds = 0;
+  };
+  auto pull = [&](const double skin) {
+    DemParameters p                 = frictionless_undamped();
+    p.sintering.enabled             = true;
+    p.sintering.activation_interval = 0.0;
+    p.integration.skin              = skin;
+    DemSystem s(make_specimen({{0, 0, 0, r}, {2 * r - 2e-8, 0, 0, r}}), m, p);
+    s.set_temperature(m.activation_temperature + 300.0);
+    auto &P = s.particles_mutable();
+    for (int k = 0; k < 5; ++k)
+      s.step(dt);
+    EXPECT_EQ(measure(s).bonded, 1u) << "the touching pair bonded";
+    Break b;
+    for (int k = 0; k < 400 && b.step < 0; ++k)
+      {
+        P.vx[0] = -v, P.vx[1] = v, P.vy[0] = P.vy[1] = P.vz[0] = P.vz[1] = 0.0;
+        s.step(dt);
+        if (s.counters().bonds_broken > 0)
+          b.step = k, b.gap = P.x[1] - P.x[0] - P.r[0] - P.r[1];
+      }
+    b.rebuilds = s.counters().rebuilds;
+    return b;
+  };
+  const double limit = DemParameters{}.sintering.bond_separation_limit * (1.0 + 1e-2); // (r(T)/r0 about 1.01)
+  const Break  fine = pull(0.05e-6), wide = pull(2e-6);
+  ASSERT_GE(fine.step, 0) << "the bond broke";
+  EXPECT_EQ(fine.step, wide.step) << "the same step whatever the skin";
+  EXPECT_GT(fine.rebuilds, wide.rebuilds + 3) << "the small skin rebuilt the list while the gap opened";
+  EXPECT_GT(fine.gap, 0.99 * DemParameters{}.sintering.bond_separation_limit);
+  EXPECT_LT(fine.gap, limit + 2.0 * 2.0 * v * dt) << "broken within a step of the limit";
+}
+
+TEST(DemSystem, SinteringResultsDoNotDependOnTheSkinNorOnTheRebuilds)
+{
+  // A packing compacted, heated through the activation and sintered under a
+  // moving punch, then pulled by it: bitwise the same with any skin and with
+  // a rebuild every step (the list holds more or fewer pairs apart; no
+  // state may depend on when it was built).
+  const std::vector<Ball>        balls = random_cloud(160, 13, 16e-6, 22e-6);
+  const material::PowderMaterial m;
+  struct Run
+  {
+    std::vector<double> x, z, r;
+    std::uint64_t       rebuilds = 0, broken = 0, bonded = 0;
+    std::size_t         stale_R = 0;
+  };
+  auto run = [&](const double skin, const bool rebuild_every_step) {
+    DemParameters p;
+    p.integration.threads = 1;
+    p.integration.skin    = skin;
+    DemSystem s(make_specimen(balls, 14e-6, 0.0, 16e-6), m, p);
+    for (int k = 0; k < 500; ++k)
+      {
+        s.set_temperature(k < 100 ? 300.0 : m.activation_temperature + (k < 200 ? 75.0 : 400.0));
+        s.walls().v_top = k < 400 ? -3e-8 : 3e-8;
+        if (rebuild_every_step)
+          s.invalidate_neighbours();
+        s.step(0.05);
+      }
+    Run out{s.particles().x, s.particles().z, s.particles().r, s.counters().rebuilds, s.counters().bonds_broken,
+            measure(s).bonded};
+    // R* of every contact follows its particles' growth, bit for bit as a rebuild computes it
+    const PairContacts &C = s.pairs();
+    for (std::size_t k = 0; k < C.size(); ++k)
+      out.stale_R += C.sqrt_R0[k] != s.particles().sqrt_reference_reduced_radius(C.i[k], C.j[k]);
+    return out;
+  };
+  const Run base = run(0.3e-6, false), wide = run(1.0e-6, false), every = run(0.3e-6, true);
+  ASSERT_GT(base.bonded, 30u) << "the packing sintered";
+  EXPECT_GT(base.rebuilds, wide.rebuilds) << "the skins made different lists";
+  EXPECT_EQ(every.rebuilds, 500u);
+  EXPECT_EQ(base.stale_R, 0u) << "contacts whose R* lags their particles' growth";
+  for (const Run *o : {&wide, &every})
+    {
+      EXPECT_EQ(base.x, o->x) << "bitwise";
+      EXPECT_EQ(base.z, o->z) << "bitwise";
+      EXPECT_EQ(base.r, o->r) << "bitwise (the radii's growth)";
+      EXPECT_EQ(base.broken, o->broken);
+    }
+}
