@@ -111,8 +111,9 @@ namespace hotpress::bench
 
     struct Timed
     {
-      int    threads;
-      double ns_per_particle_step; ///< the minimum over the repeats
+      int           threads;
+      double        ns_per_particle_step; ///< the minimum over the repeats
+      std::uint64_t rebuilds;             ///< neighbour rebuilds in one repeat's steps
     };
 
     /// @p steps steps under the servo from @p packed, with @p threads threads,
@@ -125,7 +126,8 @@ namespace hotpress::bench
       dem::DemSystem s(spec, scene.powder.material, p);
       s.set_temperature(scene.process.schedule.room_temperature);
       s.set_gravity(0.0);
-      double best = std::numeric_limits<double>::infinity();
+      double        best     = std::numeric_limits<double>::infinity();
+      std::uint64_t rebuilds = 0;
       for (unsigned r = 0; r < repeats; ++r)
         {
           s.restore_state(packed.state);
@@ -133,10 +135,12 @@ namespace hotpress::bench
           sv.set_filtered_stress(packed.servo_filter);
           double     dt = packed.dt;
           const auto a  = std::chrono::steady_clock::now();
+          const std::uint64_t before = s.counters().rebuilds;
           servo_steps(s, sv, target, steps, dt_every, dt);
           best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+          rebuilds = s.counters().rebuilds - before;
         }
-      return {s.threads(), 1e9 * best / (double(steps) * double(spec.size()))};
+      return {s.threads(), 1e9 * best / (double(steps) * double(spec.size())), rebuilds};
     }
 
     /// The cold packing bonded and sintering: heated at once to the scene's
@@ -313,8 +317,9 @@ namespace hotpress::bench
             {
               const Timed t = time_steps(spec, scene, p, cold, T, target, steps, repeats, dt_every);
               std::printf("bench: specimen=%s particles=%zu threads=%d steps=%u repeats=%u "
-                          "ns_per_particle_step=%.1f\n",
-                          stem.c_str(), N, t.threads, steps, repeats, t.ns_per_particle_step);
+                          "ns_per_particle_step=%.1f rebuilds=%llu\n",
+                          stem.c_str(), N, t.threads, steps, repeats, t.ns_per_particle_step,
+                          static_cast<unsigned long long>(t.rebuilds));
               std::fflush(stdout);
             }
 
@@ -329,8 +334,9 @@ namespace hotpress::bench
               {
                 const Timed t = time_steps(spec, scene, bp, bonded, T, target, steps, repeats, dt_every);
                 std::printf("bench: specimen=%s particles=%zu threads=%d state=bonded "
-                            "ns_per_particle_step=%.1f steps=%u repeats=%u\n",
-                            stem.c_str(), N, t.threads, t.ns_per_particle_step, steps, repeats);
+                            "ns_per_particle_step=%.1f steps=%u repeats=%u rebuilds=%llu\n",
+                            stem.c_str(), N, t.threads, t.ns_per_particle_step, steps, repeats,
+                            static_cast<unsigned long long>(t.rebuilds));
                 std::fflush(stdout);
               }
           }

@@ -218,12 +218,56 @@ namespace hotpress::dem
     // radii: thermal expansion of the largest, and the growth since the build
     const double dr    = max_r0_ * std::fabs(radius_scale_ - scale_ref_) + growth_dr_;
     const double dmax  = std::sqrt(max_disp2_);
-    if (2.0 * (dmax + dr) > skin) // two particles approaching each other
-      return true;
     const double dwall = std::max({std::fabs(walls_.radius - walls_ref_.radius),
                                    std::fabs(walls_.z_bottom - walls_ref_.z_bottom),
                                    std::fabs(walls_.z_top - walls_ref_.z_top)});
-    return dmax + dr + dwall > skin;
+    // the plain bound (two particles approaching each other; a particle and
+    // a wall), from the integrator's largest displacement at no cost
+    if (2.0 * (dmax + dr) <= skin && dmax + dr + dwall <= skin)
+      return false;
+    // it fails: the motion relative to the walls' own (affine) motion may
+    // still keep the lists valid (docs/model.md section 6.6)
+    return !lists_valid_under_wall_motion(skin, dr);
+  }
+
+  bool DemSystem::lists_valid_under_wall_motion(const double skin, const double dr) const
+  {
+    // The map A carrying the walls at the build onto the walls now: radial
+    // stretch l_r = R/R_ref about the axis, axial stretch l_z = H/H_ref from
+    // the bottom face (identity where a wall is absent). A particle is at
+    // x = A x_ref + u, u its motion relative to the walls'. A pair not listed
+    // had d_ref >= r_i + r_j + skin, and |A d| >= l |d| with l = min(l_r,
+    // l_z), so with s = max(0, 1 - l) it cannot touch while
+    //   u_i + u_j + 2 dr + s (r_i + r_j + skin) < skin;
+    // a particle not listed for a wall had a gap >= skin, and the gap is now
+    // >= l gap_ref - s r - u - dr, so it cannot touch while
+    //   u + dr + s (r + skin) < skin.
+    const ParticleStore &P  = particles_;
+    const DieWalls      &W  = walls_, &W0 = walls_ref_;
+    const bool           radial = W.present[die_wall] && W0.radius > 0.0;
+    const bool axial = W.present[bottom_punch] && W.present[top_punch] && W0.z_top > W0.z_bottom;
+    const double l_r = radial ? W.radius / W0.radius : 1.0;
+    const double l_z = axial ? (W.z_top - W.z_bottom) / (W0.z_top - W0.z_bottom) : 1.0;
+    const double z_b = axial ? W.z_bottom : 0.0, z_b0 = axial ? W0.z_bottom : 0.0;
+    const double s   = std::max(0.0, 1.0 - std::min(l_r, l_z));
+    // the two largest displacements u (squared) and the largest radius
+    double u1 = 0.0, u2 = 0.0, r_max = 0.0;
+    for (std::size_t p = 0; p < P.size(); ++p)
+      {
+        const double ux = P.x[p] - l_r * x_ref_[p], uy = P.y[p] - l_r * y_ref_[p];
+        const double uz = P.z[p] - (z_b + l_z * (z_ref_[p] - z_b0));
+        const double u  = ux * ux + uy * uy + uz * uz;
+        if (!(u < INFINITY)) // (a non-finite position: rebuilt, and the search reports it)
+          return false;
+        if (u > u1)
+          u2 = u1, u1 = u;
+        else if (u > u2)
+          u2 = u;
+        r_max = std::max(r_max, P.r[p]);
+      }
+    const double r_ref = r_max + dr; // (the largest radius at the build, bounded)
+    const double a = std::sqrt(u1), b = std::sqrt(u2);
+    return a + b + 2.0 * dr + s * (2.0 * r_ref + skin) < skin && a + dr + s * (r_ref + skin) < skin;
   }
 
   void DemSystem::step(const double dt)

@@ -225,6 +225,10 @@ namespace hotpress::dem
     auto state_members(); ///< std::tie of the members a State holds (dem_system.cc)
     void rebuild_neighbours();
     bool needs_rebuild() const;
+    /// Whether the neighbour lists still hold every pair and wall contact
+    /// that can touch, the particles' motion counted relative to the walls'
+    /// affine motion since the build (dem_system.cc); @p dr bounds the radii's change [m].
+    bool lists_valid_under_wall_motion(double skin, double dr) const;
     template <bool Sintering, bool Scatter>
     void compute_pair_forces(double dt);
     /// Whether the contact kernel (pair_kernel.cc) applies: in the cold

@@ -642,3 +642,63 @@ TEST(DemSystem, SinteringResultsDoNotDependOnTheSkinNorOnTheRebuilds)
       EXPECT_EQ(base.broken, o->broken);
     }
 }
+
+TEST(DemSystem, ListsFollowTheWallsAffineMotionWithoutRebuilds)
+{
+  // A cloud carried affinely by the walls (the axial compaction of a die
+  // run, the die's radial expansion): its relative motion is nil, the lists
+  // stay valid far beyond the plain displacement bound, and every contact
+  // that forms is listed.
+  const std::vector<Ball> balls = random_cloud(300, 17, 16e-6, 40e-6);
+  DemParameters           p     = frictionless_undamped();
+  DemSystem               s(make_specimen(balls, 12e-6, -1e-6, 42e-6), material::PowderMaterial{}, p);
+  auto                   &P = s.particles_mutable();
+  const double            skin = p.integration.skin, H0 = s.walls().z_top - s.walls().z_bottom;
+  const double            z_b  = s.walls().z_bottom;
+  const std::vector<double> x0 = P.x, y0 = P.y, z0 = P.z;
+  double                  travel = 0.0;
+  std::size_t             touching_seen = 0;
+  for (int k = 1; k <= 400; ++k)
+    {
+      // axial strain -0.1 % a step, radial +0.005 %: the walls and the particles together
+      const double l_z = 1.0 - 1e-3 * k, l_r = 1.0 + 5e-5 * k;
+      s.walls().z_top  = z_b + l_z * H0;
+      s.walls().radius = 12e-6 * l_r;
+      for (std::size_t q = 0; q < P.size(); ++q)
+        {
+          P.x[q] = l_r * x0[q], P.y[q] = l_r * y0[q], P.z[q] = z_b + l_z * (z0[q] - z_b);
+          P.vx[q] = P.vy[q] = P.vz[q] = P.wx[q] = P.wy[q] = P.wz[q] = 0.0;
+        }
+      s.step(1e-12); // the forces of the state, no motion
+      travel = (1.0 - l_z) * H0;
+      // every touching pair is listed
+      std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+      for (std::size_t c = 0; c < s.pairs().size(); ++c)
+        listed.insert({s.pairs().i[c], s.pairs().j[c]});
+      for (std::uint32_t i = 0; i < P.size(); ++i)
+        for (std::uint32_t j = i + 1; j < P.size(); ++j)
+          {
+            const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
+            if (dx * dx + dy * dy + dz * dz < (P.r[i] + P.r[j]) * (P.r[i] + P.r[j]))
+              {
+                ++touching_seen;
+                ASSERT_TRUE(listed.count({i, j})) << "pair " << i << "-" << j << " touches unlisted, step " << k;
+              }
+          }
+      // every particle touching a wall is listed for it
+      for (unsigned w = 0; w < n_walls; ++w)
+        {
+          std::set<std::uint32_t> on(s.wall_contacts(w).p.begin(), s.wall_contacts(w).p.end());
+          for (std::uint32_t q = 0; q < P.size(); ++q)
+            if (wall_partner(w, s.walls(), P.x[q], P.y[q], P.z[q], P.wall_radius(q)).delta > 0.0)
+              ASSERT_TRUE(on.count(q)) << "particle " << q << " touches wall " << w << " unlisted, step " << k;
+        }
+    }
+  EXPECT_GT(travel, 50.0 * skin) << "the top moved far beyond the skin";
+  EXPECT_GT(touching_seen, 1000u) << "contacts formed under the compaction";
+  // the plain bound would rebuild every skin/2 of the top's travel (> 100
+  // times); relative to the walls' motion a rebuild comes once the strain
+  // times the pair reach exceeds the skin
+  EXPECT_LT(s.counters().rebuilds, 40u);
+  EXPECT_GT(s.counters().rebuilds, 2u) << "the strain does call for rebuilds";
+}
