@@ -35,6 +35,7 @@ namespace hotpress::dem
                                   std::to_string(particles_.size()));
     state_members() = const_cast<State &>(s).tie(); // copies only
     bond_springs_set_ = true;                       // (pair_kernel.cc: cleared once if they are zeros)
+    ++list_generation_;                             // (the split of the restored lists, split_contacts)
     max_inv_mass_   = *std::max_element(particles_.inv_mass.begin(), particles_.inv_mass.end());
     // the temperature-dependent constants follow from the temperature; the
     // radii are recomputed from r0 by the same formula, so they are bitwise

@@ -278,10 +278,10 @@ namespace hotpress::dem
     if (needs_rebuild())
       rebuild_neighbours();
     // One thread: each contact adds its force to its two particles as it is
-    // computed. Several threads: each contact stores its force and every
-    // particle gathers its contacts afterwards. Both sum a particle's
-    // contacts in increasing contact order and then the walls, so the two
-    // paths give bitwise the same forces.
+    // computed. Several threads: each contact stores its force, and each
+    // thread adds those of its range of the list afterwards (integrate()).
+    // Both sum a particle's contacts in increasing contact order and then
+    // the walls, so the two paths give bitwise the same forces.
     // With the contact kernel (pair_kernel.cc), in the cold state every
     // contact is computed on vector lanes (one thread adds the forces to
     // the particles after, in contact order; several store them); in the
@@ -292,6 +292,8 @@ namespace hotpress::dem
     const bool sinter = maxwell_ && !pairs_.maxwell.empty();
     kernel_pass_      = pair_kernel_applies(sinter);
     const bool one    = threads_ == 1;
+    if (!one)
+      split_contacts();
     if (one) // (the particles' sums start from zero)
       {
         ParticleStore &Pp = particles_;
@@ -316,9 +318,11 @@ namespace hotpress::dem
         compute_wall_forces(dt);
       }
     if (one)
-      add_wall_forces();
-    // (several threads: gathered per particle by each thread before it moves them)
-    integrate(dt, !one);
+      add_wall_forces(0, particles_.size());
+    // (several threads: added by each thread to the particles it then moves)
+    // (the contact kernels' regions zero the sums with several threads)
+    integrate(dt, one ? ForceSource::summed : kernel_pass_ && !sinter ? ForceSource::touching : ForceSource::contacts,
+              kernel_pass_);
     if (sinter && diffusion_active_ && parameters_.sintering.mass_conservation &&
         counters_.steps % parameters_.sintering.mass_conservation_interval == 0)
       conserve_mass(); // radii grow for the lens volumes the flow made (docs/model.md §4)

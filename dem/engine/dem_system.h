@@ -9,8 +9,10 @@
 //   2. pair forces, each contact independently from committed history, into
 //      per-contact buffers (parallel over contacts);
 //   3. wall forces likewise (parallel over wall contacts);
-//   4. per particle, gather its contacts' forces in a fixed order, then
-//      v += F/m dt, w += T/I dt, x += v dt (parallel over particles);
+//   4. the contacts' forces added to their particles in contact order, the
+//      walls' after (each thread its range of the list, the sides crossing
+//      into later ranges first), then v += F/m dt, w += T/I dt, x += v dt
+//      (parallel over the ranges' particles);
 //   5. wall reactions summed serially in a fixed order;
 //   6. the punch faces move by their prescribed velocities, z += v dt.
 // Because every sum has a fixed order, results are bitwise identical for any
@@ -242,14 +244,16 @@ namespace hotpress::dem
     /// The contact kernel of the cold state: every contact (the touching
     /// ones compacted into kernel_touching_ and computed eight at a time);
     /// @p scatter: their forces added to the particles (one thread), else
-    /// into the per-contact buffers for gather_forces.
+    /// left in kernel_results_ for integrate() (several threads, each its
+    /// range of split_contact_; the counts in touching_count_).
     void compute_cold_kernel(double dt, bool scatter);
     /// The results of the touching contacts touching[0, n) from their
-    /// places offset + m of kernel_results_ to the contacts; @p scatter:
-    /// their forces added to the particles in contact order, else stored
-    /// for gather_forces (integration.cc: the same rounding as the gather).
+    /// places offset + m of kernel_results_: the friction springs and normal
+    /// forces to the contacts; @p scatter: the forces added to the particles
+    /// in contact order too (integration.cc); else the places of those that
+    /// cross out of range @p r (its first contact is offset) are noted.
     void take_touching_results(const std::uint32_t *touching, std::size_t n, std::size_t offset,
-                               bool scatter);
+                               bool scatter, std::size_t r);
     /// The wall contacts' forces: each wall's list by the scalar loop, or
     /// with 'vector kernel' by compute_wall_kernel.
     void compute_wall_forces(double dt);
@@ -260,18 +264,39 @@ namespace hotpress::dem
     /// (called inside a region: compute_wall_forces, or the contact kernels'
     /// own, which take the walls with the pairs).
     void compute_wall_kernel_shares(double dt, int t, int T);
-    void add_wall_forces();
+    /// The wall contacts' forces added to particles [begin, end), walls in
+    /// order, each wall's contacts in particle order.
+    void add_wall_forces(std::size_t begin, std::size_t end);
     void sum_wall_reactions();
-    /// The forces of particles [begin, end) from their contacts' buffers and
-    /// the walls', in contact order, walls after (integration.cc).
-    void gather_forces(std::size_t begin, std::size_t end);
+    /// Where integrate() finds the contacts' forces: already summed on the
+    /// particles (one thread), in the per-contact buffers, or in the cold
+    /// kernel's compacted results.
+    enum class ForceSource
+    {
+      summed,
+      contacts,
+      touching
+    };
+    /// The contact ranges of the threads: range r holds contacts
+    /// [split_contact_[r], split_contact_[r + 1]), those whose particle i is
+    /// in [split_particle_[r], split_particle_[r + 1]), about m/T each; and
+    /// the contacts crossing into later ranges (once per list).
+    void split_contacts();
+    /// Range r's contacts' forces from @p source added to the particles in
+    /// contact order: @p cross false, every i side and the j sides within
+    /// the range's particles; true, the j sides beyond them (integration.cc).
+    void add_range_forces(ForceSource source, std::size_t r, bool cross);
     /// One thread with the bonds' kernel: the per-contact forces added to
-    /// the particles (zeroed before) in contact order, the particles' sums as
-    /// gather_forces forms them (integration.cc).
+    /// the particles (zeroed before) in contact order (integration.cc).
     void scatter_pair_forces();
-    /// The leapfrog update; @p gather: each thread gathers the forces of its
-    /// particles first (several threads).
-    void integrate(double dt, bool gather);
+    /// The leapfrog update. With several threads each first sums the forces
+    /// of the particles of its ranges (@p source): the cross sides of every
+    /// range, in contact order, by one thread, then each range's own, then
+    /// the walls, so every particle's sum is the one thread's, bit for bit.
+    /// @p zeroed: the particles' sums are zeros already (several threads).
+    void integrate(double dt, ForceSource source, bool zeroed);
+    /// Thread t of T zeroes the force and torque sums of its ranges' particles.
+    void zero_particle_sums(int t, int T);
     void conserve_mass();
 
     ParticleStore  particles_;
@@ -331,7 +356,14 @@ namespace hotpress::dem
     // the contacts the contact kernel computed this step (scratch, not state)
     std::vector<std::uint8_t> kernel_done_;
     std::vector<double>       kernel_spring_force_;
-    std::vector<std::uint32_t> kernel_touching_; ///< the touching contacts of the cold kernel, per thread share
+    std::vector<std::uint32_t> kernel_touching_; ///< the touching contacts of the cold kernel, per contact range
+    std::vector<std::size_t>   touching_count_;  ///< how many in each range (several threads)
+    std::vector<std::size_t>   split_contact_;   ///< split_contacts()
+    std::vector<std::uint32_t> split_particle_;
+    std::vector<std::uint32_t> cross_contacts_;  ///< the contacts whose j is beyond their range's particles
+    std::vector<std::uint32_t> touching_cross_;  ///< their places in each range's compacted results (cold kernel)
+    std::vector<std::size_t>   cross_count_;     ///< how many in each range
+    std::uint64_t list_generation_ = 0, split_generation_ = ~std::uint64_t(0); ///< (a rebuild or restore: a new split)
     std::array<std::vector<double>, 12> kernel_results_; ///< their results by place in kernel_touching_
     bool                      kernel_pass_ = false;
     /// Whether bonds may hold friction springs (the activation interval ran

@@ -289,5 +289,6 @@ namespace hotpress::dem
     max_disp2_  = 0.0;
     must_rebuild_ = false;
     ++counters_.rebuilds;
+    ++list_generation_;
   }
 } // namespace hotpress::dem

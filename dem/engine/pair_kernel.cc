@@ -221,11 +221,12 @@ namespace hotpress::dem
     /// computes with the same operations); the others lose their history
     /// and get zero force, as in the general loop (for a contact that never
     /// bonded, being apart and touching without overlap come to the same;
-    /// their force buffers are zeroed only where they are gathered).
+    /// nobody reads their force buffers: the forces are added from the
+    /// compacted results of the touching ones).
     /// Returns how many touch; their indices go to touching[0, n) in
-    /// increasing order.
-    template <bool Gather>
-    std::size_t apart_lanes(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
+    /// increasing order. (Not inlined: inlined into compute_cold_kernel the
+    /// one-thread cold step ran 3.5 % slower, 48.0-48.4 against 46.5-46.6 ns.)
+    __attribute__((noinline)) std::size_t apart_lanes(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
                             std::uint32_t *__restrict touching)
     {
       const KernelArrays A = arrays;
@@ -238,14 +239,7 @@ namespace hotpress::dem
           A.done[k]       = on;
           A.flags[k]      = on ? PairContacts::touching : 0;
           if (!on)
-            {
-              A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0, A.fn[k] = 0.0;
-              if constexpr (Gather)
-                {
-                  A.fx[k] = 0.0, A.fy[k] = 0.0, A.fz[k] = 0.0;
-                  A.cx[k] = 0.0, A.cy[k] = 0.0, A.cz[k] = 0.0;
-                }
-            }
+            A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0, A.fn[k] = 0.0;
         }
       // (a loop of its own: the compaction does not vectorise)
       std::size_t n = 0;
@@ -321,22 +315,29 @@ namespace hotpress::dem
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
-    // each thread its share of the list, compacted into its own part of
-    // kernel_touching_ and of the results
-    // (and the walls' contacts, in the same region)
+    // one range of the list (one thread), or each thread its ranges
+    // (split_contacts), compacted into their part of kernel_touching_ and of
+    // the results (and the walls' contacts, in the same region)
+    const std::size_t ranges = scatter ? 1 : split_contact_.size() - 1;
+    touching_count_.resize(ranges);
     for_each_thread(threads_, [&](const int t, const int T) {
       compute_wall_kernel_shares(dt, t, T);
-      const auto [begin, end] = thread_share(n_pairs, t, T);
-      std::uint32_t *touching = kernel_touching_.data() + begin;
-      const std::size_t n = scatter ? apart_lanes<false>(A, begin, end, touching)
-                                    : apart_lanes<true>(A, begin, end, touching);
-      const TouchingResults R{Rv[0].data() + begin, Rv[1].data() + begin, Rv[2].data() + begin,
-                              Rv[3].data() + begin, Rv[4].data() + begin, Rv[5].data() + begin,
-                              Rv[6].data() + begin, Rv[7].data() + begin, Rv[8].data() + begin,
-                              Rv[9].data() + begin, Rv[10].data() + begin, Rv[11].data() + begin};
-      touching_lanes(A, C, touching, n, R);
-      // back to the contacts (integration.cc)
-      take_touching_results(touching, n, begin, scatter);
+      if (!scatter)
+        zero_particle_sums(t, T);
+      for (std::size_t r = std::size_t(t); r < ranges; r += std::size_t(T))
+        {
+          const std::size_t begin = scatter ? 0 : split_contact_[r], end = scatter ? n_pairs : split_contact_[r + 1];
+          std::uint32_t    *touching = kernel_touching_.data() + begin;
+          const std::size_t n        = apart_lanes(A, begin, end, touching);
+          const TouchingResults R{Rv[0].data() + begin, Rv[1].data() + begin, Rv[2].data() + begin,
+                                  Rv[3].data() + begin, Rv[4].data() + begin, Rv[5].data() + begin,
+                                  Rv[6].data() + begin, Rv[7].data() + begin, Rv[8].data() + begin,
+                                  Rv[9].data() + begin, Rv[10].data() + begin, Rv[11].data() + begin};
+          touching_lanes(A, C, touching, n, R);
+          // back to the contacts (integration.cc)
+          take_touching_results(touching, n, begin, scatter, r);
+          touching_count_[r] = n;
+        }
     });
   }
 
@@ -373,6 +374,8 @@ namespace hotpress::dem
     // (and the walls' contacts, in the same region)
     for_each_thread(threads_, [&](const int t, const int T) {
       compute_wall_kernel_shares(dt, t, T);
+      if (threads_ > 1)
+        zero_particle_sums(t, T);
       const auto [begin, end] = thread_share(n_pairs, t, T);
       bonds(A, C, begin, end);
       if (fading)

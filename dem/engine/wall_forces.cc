@@ -8,6 +8,7 @@
 #include "dem/engine/dem_system.h"
 #include "dem/engine/thread_shares.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hotpress::dem
@@ -80,13 +81,16 @@ namespace hotpress::dem
       }
   }
 
-  void DemSystem::add_wall_forces()
+  void DemSystem::add_wall_forces(const std::size_t begin, const std::size_t end)
   {
     ParticleStore &Pp = particles_;
     for (unsigned w = 0; w < n_walls; ++w)
       {
         const WallContacts &C = wall_[w];
-        for (std::size_t k = 0; k < C.size(); ++k)
+        // (the list is in particle order)
+        const auto k0 = std::size_t(std::lower_bound(C.p.begin(), C.p.end(), std::uint32_t(begin)) - C.p.begin());
+        const auto k1 = std::size_t(std::lower_bound(C.p.begin(), C.p.end(), std::uint32_t(end)) - C.p.begin());
+        for (std::size_t k = k0; k < k1; ++k)
           {
             const std::uint32_t p = C.p[k];
             Pp.fx[p] += C.fx[k], Pp.fy[p] += C.fy[k], Pp.fz[p] += C.fz[k];
