@@ -4,6 +4,7 @@
 // neighbor_search.cc.
 
 #include "dem/engine/dem_system.h"
+#include "dem/engine/thread_shares.h"
 
 #include <omp.h>
 
@@ -250,23 +251,41 @@ namespace hotpress::dem
     const double l_z = axial ? (W.z_top - W.z_bottom) / (W0.z_top - W0.z_bottom) : 1.0;
     const double z_b = axial ? W.z_bottom : 0.0, z_b0 = axial ? W0.z_bottom : 0.0;
     const double s   = std::max(0.0, 1.0 - std::min(l_r, l_z));
-    // the two largest displacements u (squared) and the largest radius
-    double u1 = 0.0, u2 = 0.0, r_max = 0.0;
-    for (std::size_t p = 0; p < P.size(); ++p)
-      {
-        const double ux = P.x[p] - l_r * x_ref_[p], uy = P.y[p] - l_r * y_ref_[p];
-        const double uz = P.z[p] - (z_b + l_z * (z_ref_[p] - z_b0));
-        const double u  = ux * ux + uy * uy + uz * uz;
-        if (!(u < INFINITY)) // (a non-finite position: rebuilt, and the search reports it)
-          return false;
-        if (u > u1)
-          u2 = u1, u1 = u;
-        else if (u > u2)
-          u2 = u;
-        r_max = std::max(r_max, P.r[p]);
-      }
-    const double r_ref = r_max + dr; // (the largest radius at the build, bounded)
-    const double a = std::sqrt(u1), b = std::sqrt(u2);
+    // the two largest displacements u (squared) and the largest radius, each
+    // thread over its share, then merged (maxima: exact in any order)
+    struct Largest
+    {
+      double u1 = 0.0, u2 = 0.0, r_max = 0.0;
+      bool   finite = true;
+    };
+    const Largest L = reduce_thread_shares(
+      threads_, P.size(), Largest{},
+      [&](const std::size_t begin, const std::size_t end) {
+        Largest m;
+        for (std::size_t p = begin; p < end; ++p)
+          {
+            const double ux = P.x[p] - l_r * x_ref_[p], uy = P.y[p] - l_r * y_ref_[p];
+            const double uz = P.z[p] - (z_b + l_z * (z_ref_[p] - z_b0));
+            const double u  = ux * ux + uy * uy + uz * uz;
+            m.finite        = m.finite && u < INFINITY;
+            if (u > m.u1)
+              m.u2 = m.u1, m.u1 = u;
+            else if (u > m.u2)
+              m.u2 = u;
+            m.r_max = std::max(m.r_max, P.r[p]);
+          }
+        return m;
+      },
+      [](const Largest &a, const Largest &b) {
+        // the two largest of the four
+        Largest m{std::max(a.u1, b.u1), std::max(std::min(a.u1, b.u1), std::max(a.u2, b.u2)),
+                  std::max(a.r_max, b.r_max), a.finite && b.finite};
+        return m;
+      });
+    if (!L.finite) // (a non-finite position: rebuilt, and the search reports it)
+      return false;
+    const double r_ref = L.r_max + dr; // (the largest radius at the build, bounded)
+    const double a = std::sqrt(L.u1), b = std::sqrt(L.u2);
     return a + b + 2.0 * dr + s * (2.0 * r_ref + skin) < skin && a + dr + s * (r_ref + skin) < skin;
   }
 
@@ -306,7 +325,7 @@ namespace hotpress::dem
       {
         compute_pair_kernel(dt); // (the bonds; the walls in its region)
         compute_pair_forces<true, false>(dt); // (the rest)
-        if (one) // scattered in contact order: cheaper than the gather, the same bits
+        if (one) // added in contact order (several threads: integrate())
           scatter_pair_forces();
       }
     else

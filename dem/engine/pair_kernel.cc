@@ -28,8 +28,8 @@
 // and the scalar remainder of a loop then round every operation alike, so
 // a contact gets the same bits whichever lane or thread computes it, and
 // the results stay independent of the thread count. The forces go to
-// per-contact buffers, gathered per particle in a fixed order
-// (integration.cc). GCC 12 vectorises these loops only as written: the
+// per-contact buffers (the cold kernel's to its compacted results), added
+// to the particles in contact order (integration.cc). GCC 12 vectorises these loops only as written: the
 // masks all of the width of the doubles (flags widened to 64 bits, the
 // capped flag a double), no conditional loads, the law inlined, the
 // pointers copied into registers; dem/CMakeLists.txt writes its report to
