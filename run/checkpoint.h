@@ -46,7 +46,9 @@ namespace hotpress::run
   //    smooth activation and growth in the DEM state.
   // 5: the Maxwell history as arrays (dem::MaxwellStore).
   // 6: the equal-period mass scaling state (DemSystem::State::period_radius).
-  constexpr std::uint32_t checkpoint_format_version = 6;
+  // 7: DemSystem::State without the wall slots (the per-particle gather is
+  //    gone); bonds beyond the skin stay listed (docs/model.md section 4.7).
+  constexpr std::uint32_t checkpoint_format_version = 7;
 
   class CheckpointWriter
   {

@@ -13,7 +13,7 @@ namespace hotpress::dem
   // (and checkpoints, through State::tie) use one list each side.
   auto DemSystem::state_members()
   {
-    return std::tie(particles_, pairs_, wall_, incidence_start_, incidence_, wall_slot_,
+    return std::tie(particles_, pairs_, wall_, incidence_start_, incidence_,
                     reactions_, counters_, walls_, walls_ref_, x_ref_, y_ref_, z_ref_, scale_ref_,
                     max_disp2_, growth_dr_, activation_reached_, must_rebuild_, time_, gravity_,
                     parameters_.integration.background_damping_time, temperature_, mass_scaling_,

@@ -193,7 +193,6 @@ namespace hotpress::dem
       PairContacts                      pairs;
       std::array<WallContacts, n_walls> wall;
       std::vector<std::uint32_t>        incidence_start, incidence;
-      std::vector<std::int32_t>         wall_slot;
       WallReactions                     reactions;
       DemCounters                       counters;
       DieWalls                          walls, walls_ref;
@@ -206,7 +205,7 @@ namespace hotpress::dem
       /// Every member (save/restore and checkpoints use this one list).
       auto tie()
       {
-        return std::tie(particles, pairs, wall, incidence_start, incidence, wall_slot, reactions,
+        return std::tie(particles, pairs, wall, incidence_start, incidence, reactions,
                         counters, walls, walls_ref, x_ref, y_ref, z_ref, scale_ref, max_disp2,
                         growth_dr, activation_reached, must_rebuild, time, gravity,
                         background_damping_time, temperature, mass_scaling, period_radius);
@@ -308,8 +307,6 @@ namespace hotpress::dem
     /// Per particle: offsets into incidence_ (CSR); incidence entries are
     /// 2*pair + side (side 1: the particle is j).
     std::vector<std::uint32_t> incidence_start_, incidence_;
-    /// Per particle and wall: slot in wall_[w] or -1.
-    std::vector<std::int32_t> wall_slot_;
     WallReactions reactions_;
     DemCounters   counters_;
 

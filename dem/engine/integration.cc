@@ -88,8 +88,8 @@ namespace hotpress::dem
       double *__restrict FX, *__restrict FY, *__restrict FZ, *__restrict TX, *__restrict TY, *__restrict TZ;
     };
 
-    /// The per-contact buffers of contacts [begin, end) into @p run, in
-    /// contact order. (The contacts apart hold zeros; once the activation has
+    /// The per-contact buffers of contact k into @p run (callers go in
+    /// contact order). (The contacts apart hold zeros; once the activation has
     /// ended the bonds' kernel leaves a bond's torque products at zero,
     /// pair_kernel.cc: without @p bond_torques they are not added, which
     /// leaves every sum's bits as they are.)

@@ -245,7 +245,6 @@ namespace hotpress::dem
     }
 
     // --- wall candidates: particles within the skin of each wall ---
-    wall_slot_.assign(n_walls * n, -1);
     for (unsigned w = 0; w < n_walls; ++w)
       {
         WallContacts  old_w = std::move(wall_[w]);
@@ -268,7 +267,6 @@ namespace hotpress::dem
         std::size_t q = 0;
         for (std::size_t k = 0; k < mw; ++k)
           {
-            wall_slot_[n_walls * C.p[k] + w] = std::int32_t(k);
             while (q < old_w.size() && old_w.p[q] < C.p[k])
               ++q;
             if (q < old_w.size() && old_w.p[q] == C.p[k])

@@ -104,8 +104,8 @@ TEST(Checkpoint, BadCheckpointsAreRefusedAndChangeNothing)
   flipped[flipped.size() / 2] ^= 1;
   refused(flipped, "corrupt");
   std::string version = good;
-  version[20]         = 7; // the format version follows the 20-byte magic
-  refused(version, "format version 7");
+  version[20]         = 99; // the format version follows the 20-byte magic (a version no build wrote)
+  refused(version, "format version 99");
   refused(good.substr(0, good.size() - 100), "truncated");
   refused("a text file\n", "not a hotpress checkpoint");
   refused(good, "another scene", {HOTPRESS_SOURCE_DIR "/inputs/process_I.prm"});
