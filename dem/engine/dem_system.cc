@@ -311,9 +311,8 @@ namespace hotpress::dem
     const bool sinter = maxwell_ && !pairs_.maxwell.empty();
     kernel_pass_      = pair_kernel_applies(sinter);
     const bool one    = threads_ == 1;
-    if (!one)
-      split_contacts();
-    if (one) // (the particles' sums start from zero)
+    split_contacts(); // (the threads' ranges of the list; one thread: the whole list)
+    if (one)          // (the particles' sums start from zero)
       {
         ParticleStore &Pp = particles_;
         for (auto *v : {&Pp.fx, &Pp.fy, &Pp.fz, &Pp.tx, &Pp.ty, &Pp.tz})

@@ -242,9 +242,9 @@ namespace hotpress::dem
     void compute_pair_kernel(double dt);
     /// The contact kernel of the cold state: every contact (the touching
     /// ones compacted into kernel_touching_ and computed eight at a time);
-    /// @p scatter: their forces added to the particles (one thread), else
-    /// left in kernel_results_ for integrate() (several threads, each its
-    /// range of split_contact_; the counts in touching_count_).
+    /// each range of split_contact_ (one thread: the whole list) with its
+    /// count in touching_count_; @p scatter: their forces added to the
+    /// particles (one thread), else left in kernel_results_ for integrate().
     void compute_cold_kernel(double dt, bool scatter);
     /// The results of the touching contacts touching[0, n) from their
     /// places offset + m of kernel_results_: the friction springs and normal

@@ -175,7 +175,7 @@ namespace hotpress::dem
       for (std::size_t k = split_contact_[r]; k < split_contact_[r + 1]; ++k)
         if (P.j[k] >= split_particle_[r + 1])
           cross_contacts_.push_back(std::uint32_t(k));
-    touching_cross_.resize(m);
+    touching_cross_.resize(T > 1 ? m : 0); // (filled by the cold kernel with several threads)
     cross_count_.assign(T, 0);
     split_generation_ = list_generation_;
   }

@@ -315,10 +315,10 @@ namespace hotpress::dem
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
-    // one range of the list (one thread), or each thread its ranges
-    // (split_contacts), compacted into their part of kernel_touching_ and of
-    // the results (and the walls' contacts, in the same region)
-    const std::size_t ranges = scatter ? 1 : split_contact_.size() - 1;
+    // each thread its ranges of the list (split_contacts; one thread: the
+    // whole list), compacted into their part of kernel_touching_ and of the
+    // results (and the walls' contacts, in the same region)
+    const std::size_t ranges = split_contact_.size() - 1;
     touching_count_.resize(ranges);
     for_each_thread(threads_, [&](const int t, const int T) {
       compute_wall_kernel_shares(dt, t, T);
@@ -326,7 +326,7 @@ namespace hotpress::dem
         zero_particle_sums(t, T);
       for (std::size_t r = std::size_t(t); r < ranges; r += std::size_t(T))
         {
-          const std::size_t begin = scatter ? 0 : split_contact_[r], end = scatter ? n_pairs : split_contact_[r + 1];
+          const std::size_t begin = split_contact_[r], end = split_contact_[r + 1];
           std::uint32_t    *touching = kernel_touching_.data() + begin;
           const std::size_t n        = apart_lanes(A, begin, end, touching);
           const TouchingResults R{Rv[0].data() + begin, Rv[1].data() + begin, Rv[2].data() + begin,
