@@ -114,6 +114,7 @@ namespace hotpress::bench
       int           threads;
       double        ns_per_particle_step; ///< the minimum over the repeats
       std::uint64_t rebuilds;             ///< neighbour rebuilds in one repeat's steps
+      std::uint64_t extensions;           ///< neighbour lists extended for a few fast particles instead
     };
 
     /// @p steps steps under the servo from @p packed, with @p threads threads,
@@ -127,7 +128,7 @@ namespace hotpress::bench
       s.set_temperature(scene.process.schedule.room_temperature);
       s.set_gravity(0.0);
       double        best     = std::numeric_limits<double>::infinity();
-      std::uint64_t rebuilds = 0;
+      std::uint64_t rebuilds = 0, extensions = 0;
       for (unsigned r = 0; r < repeats; ++r)
         {
           s.restore_state(packed.state);
@@ -135,12 +136,12 @@ namespace hotpress::bench
           sv.set_filtered_stress(packed.servo_filter);
           double     dt = packed.dt;
           const auto a  = std::chrono::steady_clock::now();
-          const std::uint64_t before = s.counters().rebuilds;
+          const std::uint64_t before = s.counters().rebuilds, before_x = s.counters().list_extensions;
           servo_steps(s, sv, target, steps, dt_every, dt);
           best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-          rebuilds = s.counters().rebuilds - before;
+          rebuilds = s.counters().rebuilds - before, extensions = s.counters().list_extensions - before_x;
         }
-      return {s.threads(), 1e9 * best / (double(steps) * double(spec.size())), rebuilds};
+      return {s.threads(), 1e9 * best / (double(steps) * double(spec.size())), rebuilds, extensions};
     }
 
     /// The cold packing bonded and sintering: heated at once to the scene's
@@ -317,9 +318,10 @@ namespace hotpress::bench
             {
               const Timed t = time_steps(spec, scene, p, cold, T, target, steps, repeats, dt_every);
               std::printf("bench: specimen=%s particles=%zu threads=%d steps=%u repeats=%u "
-                          "ns_per_particle_step=%.1f rebuilds=%llu\n",
+                          "ns_per_particle_step=%.1f rebuilds=%llu extensions=%llu\n",
                           stem.c_str(), N, t.threads, steps, repeats, t.ns_per_particle_step,
-                          static_cast<unsigned long long>(t.rebuilds));
+                          static_cast<unsigned long long>(t.rebuilds),
+                          static_cast<unsigned long long>(t.extensions));
               std::fflush(stdout);
             }
 
@@ -334,9 +336,10 @@ namespace hotpress::bench
               {
                 const Timed t = time_steps(spec, scene, bp, bonded, T, target, steps, repeats, dt_every);
                 std::printf("bench: specimen=%s particles=%zu threads=%d state=bonded "
-                            "ns_per_particle_step=%.1f steps=%u repeats=%u rebuilds=%llu\n",
+                            "ns_per_particle_step=%.1f steps=%u repeats=%u rebuilds=%llu extensions=%llu\n",
                             stem.c_str(), N, t.threads, t.ns_per_particle_step, steps, repeats,
-                            static_cast<unsigned long long>(t.rebuilds));
+                            static_cast<unsigned long long>(t.rebuilds),
+                            static_cast<unsigned long long>(t.extensions));
                 std::fflush(stdout);
               }
           }

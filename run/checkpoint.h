@@ -48,7 +48,9 @@ namespace hotpress::run
   // 6: the equal-period mass scaling state (DemSystem::State::period_radius).
   // 7: DemSystem::State without the wall slots (the per-particle gather is
   //    gone); bonds beyond the skin stay listed (docs/model.md section 4.7).
-  constexpr std::uint32_t checkpoint_format_version = 7;
+  // 8: DemCounters::list_extensions (the neighbour lists extended for a few
+  //    fast particles, docs/model.md section 6.6).
+  constexpr std::uint32_t checkpoint_format_version = 8;
 
   class CheckpointWriter
   {

@@ -99,6 +99,7 @@ namespace hotpress::run
         r["stopped_early"]                           = in.loop.stopped_early;
         r["interrupted"]                             = in.loop.interrupted;
         r["neighbour_rebuilds"]                      = in.counters.rebuilds;
+        r["neighbour_list_extensions"]               = in.counters.list_extensions;
         r["bonds_formed"]                            = in.counters.bonds_formed;
         r["bonds_broken"]                            = in.counters.bonds_broken;
         r["threads"]                                 = in.threads;

@@ -211,10 +211,23 @@ namespace hotpress::dem
              : 0.0;
   }
 
-  bool DemSystem::needs_rebuild() const
+  DemSystem::WallMap DemSystem::wall_map() const
+  {
+    const DieWalls &W = walls_, &W0 = walls_ref_;
+    const bool      radial = W.present[die_wall] && W0.radius > 0.0;
+    const bool axial = W.present[bottom_punch] && W.present[top_punch] && W0.z_top > W0.z_bottom;
+    WallMap    A;
+    A.l_r  = radial ? W.radius / W0.radius : 1.0;
+    A.l_z  = axial ? (W.z_top - W.z_bottom) / (W0.z_top - W0.z_bottom) : 1.0;
+    A.z_b  = axial ? W.z_bottom : 0.0, A.z_b0 = axial ? W0.z_bottom : 0.0;
+    A.s    = std::max(0.0, 1.0 - std::min(A.l_r, A.l_z));
+    return A;
+  }
+
+  void DemSystem::update_neighbour_lists()
   {
     if (must_rebuild_)
-      return true;
+      return rebuild_neighbours();
     const double skin  = parameters_.integration.skin;
     // radii: thermal expansion of the largest, and the growth since the build
     const double dr    = max_r0_ * std::fabs(radius_scale_ - scale_ref_) + growth_dr_;
@@ -225,32 +238,24 @@ namespace hotpress::dem
     // the plain bound (two particles approaching each other; a particle and
     // a wall), from the integrator's largest displacement at no cost
     if (2.0 * (dmax + dr) <= skin && dmax + dr + dwall <= skin)
-      return false;
-    // it fails: the motion relative to the walls' own (affine) motion may
-    // still keep the lists valid (docs/model.md section 6.6)
-    return !lists_valid_under_wall_motion(skin, dr);
-  }
-
-  bool DemSystem::lists_valid_under_wall_motion(const double skin, const double dr) const
-  {
-    // The map A carrying the walls at the build onto the walls now: radial
-    // stretch l_r = R/R_ref about the axis, axial stretch l_z = H/H_ref from
-    // the bottom face (identity where a wall is absent). A particle is at
-    // x = A x_ref + u, u its motion relative to the walls'. A pair not listed
-    // had d_ref >= r_i + r_j + skin, and |A d| >= l |d| with l = min(l_r,
-    // l_z), so with s = max(0, 1 - l) it cannot touch while
+      return;
+    // It fails: the motion relative to the walls' own (affine) motion may
+    // still keep the lists valid. With the map A carrying the walls at the
+    // build onto the walls now, a particle is at x = A x_ref + u, u its
+    // motion relative to the walls'. A pair not listed had d_ref >= r_i +
+    // r_j + skin, and |A d| >= l |d| with l = min(l_r, l_z), so with s = max(0,
+    // 1 - l) it cannot touch while
     //   u_i + u_j + 2 dr + s (r_i + r_j + skin) < skin;
     // a particle not listed for a wall had a gap >= skin, and the gap is now
     // >= l gap_ref - s r - u - dr, so it cannot touch while
     //   u + dr + s (r + skin) < skin.
-    const ParticleStore &P  = particles_;
-    const DieWalls      &W  = walls_, &W0 = walls_ref_;
-    const bool           radial = W.present[die_wall] && W0.radius > 0.0;
-    const bool axial = W.present[bottom_punch] && W.present[top_punch] && W0.z_top > W0.z_bottom;
-    const double l_r = radial ? W.radius / W0.radius : 1.0;
-    const double l_z = axial ? (W.z_top - W.z_bottom) / (W0.z_top - W0.z_bottom) : 1.0;
-    const double z_b = axial ? W.z_bottom : 0.0, z_b0 = axial ? W0.z_bottom : 0.0;
-    const double s   = std::max(0.0, 1.0 - std::min(l_r, l_z));
+    const ParticleStore &P = particles_;
+    const WallMap        A = wall_map();
+    const auto u2 = [&](const std::size_t p) {
+      const double ux = P.x[p] - A.l_r * x_ref_[p], uy = P.y[p] - A.l_r * y_ref_[p];
+      const double uz = P.z[p] - (A.z_b + A.l_z * (z_ref_[p] - A.z_b0));
+      return ux * ux + uy * uy + uz * uz;
+    };
     // the two largest displacements u (squared) and the largest radius, each
     // thread over its share, then merged (maxima: exact in any order)
     struct Largest
@@ -264,10 +269,8 @@ namespace hotpress::dem
         Largest m;
         for (std::size_t p = begin; p < end; ++p)
           {
-            const double ux = P.x[p] - l_r * x_ref_[p], uy = P.y[p] - l_r * y_ref_[p];
-            const double uz = P.z[p] - (z_b + l_z * (z_ref_[p] - z_b0));
-            const double u  = ux * ux + uy * uy + uz * uz;
-            m.finite        = m.finite && u < INFINITY;
+            const double u = u2(p);
+            m.finite       = m.finite && u < INFINITY;
             if (u > m.u1)
               m.u2 = m.u1, m.u1 = u;
             else if (u > m.u2)
@@ -283,10 +286,34 @@ namespace hotpress::dem
         return m;
       });
     if (!L.finite) // (a non-finite position: rebuilt, and the search reports it)
-      return false;
+      return rebuild_neighbours();
     const double r_ref = L.r_max + dr; // (the largest radius at the build, bounded)
     const double a = std::sqrt(L.u1), b = std::sqrt(L.u2);
-    return a + b + 2.0 * dr + s * (2.0 * r_ref + skin) < skin && a + dr + s * (r_ref + skin) < skin;
+    if (a + b + 2.0 * dr + A.s * (2.0 * r_ref + skin) < skin && a + dr + A.s * (r_ref + skin) < skin)
+      return;
+    // The bounds fail. Where a few particles moved far and the rest little
+    // (a loose particle rattling in its pore, in a packing at rest), those
+    // few are re-anchored and their new neighbours listed. The few are those
+    // with u >= theta/2, theta the largest u that keeps both bounds: the
+    // others stay below theta/2, the re-anchored start again from u = 0, so
+    // the next such update comes after a motion of at least theta/2, not at
+    // the next particle that creeps past theta. Beyond 8 of them (each costs
+    // a search over all particles and the list is merged anew) the lists are
+    // rebuilt.
+    const double theta = std::min(0.5 * (skin - 2.0 * dr - A.s * (2.0 * r_ref + skin)),
+                                  skin - dr - A.s * (r_ref + skin));
+    constexpr std::size_t most = 8;
+    if (theta > 0.0)
+      {
+        const double               low2 = 0.5625 * theta * theta;
+        std::vector<std::uint32_t> fast;
+        for (std::size_t p = 0; p < P.size() && fast.size() <= most; ++p)
+          if (!(u2(p) < low2))
+            fast.push_back(std::uint32_t(p));
+        if (fast.size() <= most)
+          return extend_neighbours(fast, A, dr);
+      }
+    rebuild_neighbours();
   }
 
   void DemSystem::step(const double dt)
@@ -294,8 +321,7 @@ namespace hotpress::dem
     if (!(dt > 0.0) || !std::isfinite(dt))
       throw std::invalid_argument("DemSystem::step: time step " + std::to_string(dt) +
                                   " s must be positive and finite");
-    if (needs_rebuild())
-      rebuild_neighbours();
+    update_neighbour_lists();
     // One thread: each contact adds its force to its two particles as it is
     // computed. Several threads: each contact stores its force, and each
     // thread adds those of its range of the list afterwards (integrate()).

@@ -93,6 +93,9 @@ namespace hotpress::dem
   {
     std::uint64_t steps           = 0;
     std::uint64_t rebuilds        = 0;
+    /// Neighbour-list updates that listed a few fast particles' new
+    /// neighbours instead of a rebuild (extend_neighbours).
+    std::uint64_t list_extensions = 0;
     std::uint64_t bonds_formed    = 0;
     std::uint64_t bonds_broken    = 0;
     /// Particles whose free surface ran out (their bonds stopped sintering).
@@ -224,12 +227,28 @@ namespace hotpress::dem
 
   private:
     auto state_members(); ///< std::tie of the members a State holds (dem_system.cc)
+    /// The map carrying the walls at the neighbour build onto the walls now:
+    /// radial stretch l_r about the axis, axial stretch l_z from the bottom
+    /// face (z_b0 at the build, z_b now); s = max(0, 1 - min(l_r, l_z)).
+    struct WallMap
+    {
+      double l_r = 1.0, l_z = 1.0, z_b = 0.0, z_b0 = 0.0, s = 0.0;
+    };
+    WallMap wall_map() const;
+    /// Keeps the neighbour lists valid for this step (docs/model.md section
+    /// 6.6): nothing while the displacement bounds hold; else the few
+    /// particles that moved far get their new neighbours listed
+    /// (extend_neighbours), or the lists are rebuilt.
+    void update_neighbour_lists();
     void rebuild_neighbours();
-    bool needs_rebuild() const;
-    /// Whether the neighbour lists still hold every pair and wall contact
-    /// that can touch, the particles' motion counted relative to the walls'
-    /// affine motion since the build (dem_system.cc); @p dr bounds the radii's change [m].
-    bool lists_valid_under_wall_motion(double skin, double dr) const;
+    /// Re-anchors the particles @p fast at the walls' map of where they are
+    /// and lists the pairs and wall contacts they are now within reach of
+    /// (neighbor_search.cc); @p dr bounds the radii's change since the build [m].
+    void extend_neighbours(const std::vector<std::uint32_t> &fast, const WallMap &A, double dr);
+    /// The pair list of @p keys (sorted), history carried over from the list it replaces.
+    void install_pairs(const std::vector<std::uint64_t> &keys);
+    /// Wall @p w's candidates @p near (sorted), history carried over.
+    void install_wall_candidates(unsigned w, const std::vector<std::uint32_t> &near);
     template <bool Sintering, bool Scatter>
     void compute_pair_forces(double dt);
     /// Whether the contact kernel (pair_kernel.cc) applies: in the cold

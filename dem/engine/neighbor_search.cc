@@ -175,9 +175,6 @@ namespace hotpress::dem
     const ParticleStore &Pp   = particles_;
     const std::size_t    n    = Pp.size();
     const double         skin = parameters_.integration.skin;
-    // the sintering state exists once diffusion has been active (also when the
-    // run starts hot: set_temperature() then met an empty pair list)
-    const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
 
     // --- particle pairs, history carried over by merging the sorted lists ---
     std::vector<std::uint64_t> keys = find_pairs(Pp, skin, threads_);
@@ -196,6 +193,99 @@ namespace hotpress::dem
       if (all.size() != keys.size())
         keys.swap(all);
     }
+    install_pairs(keys);
+
+    // --- wall candidates: particles within the skin of each wall ---
+    for (unsigned w = 0; w < n_walls; ++w)
+      {
+        std::vector<std::uint32_t> near;
+        if (walls_.present[w])
+          for (std::size_t p = 0; p < n; ++p)
+            {
+              // the gap is minus the overlap of the wall contact
+              const double gap = -wall_partner(w, walls_, Pp.x[p], Pp.y[p], Pp.z[p], Pp.wall_radius(p)).delta;
+              if (gap < skin)
+                near.push_back(std::uint32_t(p));
+            }
+        install_wall_candidates(w, near);
+      }
+
+    x_ref_      = Pp.x;
+    y_ref_      = Pp.y;
+    z_ref_      = Pp.z;
+    scale_ref_  = radius_scale_;
+    growth_dr_  = 0.0;
+    walls_ref_  = walls_;
+    max_disp2_  = 0.0;
+    must_rebuild_ = false;
+    ++counters_.rebuilds;
+    ++list_generation_;
+  }
+
+  void DemSystem::extend_neighbours(const std::vector<std::uint32_t> &fast, const WallMap &A, const double dr)
+  {
+    // The lists' invariant (docs/model.md section 6.6): a pair not listed is
+    // at least r_i + r_j + skin apart in the reference frame (the positions
+    // x_ref, the walls at the build), a particle not listed for a wall at
+    // least skin from it there, with the radii of the build. Each fast
+    // particle gets the reference position the walls' map carries to where
+    // it is now (its motion relative to the walls is nil again), and every
+    // pair and wall it is now nearer than that, with the radii's change
+    // since the build dr on both sides, is listed: the invariant holds
+    // again, the other particles' references are untouched.
+    const ParticleStore &Pp   = particles_;
+    const std::size_t    n    = Pp.size();
+    const double         skin = parameters_.integration.skin;
+    for (const std::uint32_t f : fast)
+      {
+        x_ref_[f] = Pp.x[f] / A.l_r, y_ref_[f] = Pp.y[f] / A.l_r;
+        z_ref_[f] = A.z_b0 + (Pp.z[f] - A.z_b) / A.l_z;
+      }
+    std::vector<std::uint64_t> added;
+    for (const std::uint32_t f : fast)
+      for (std::size_t q = 0; q < n; ++q)
+        {
+          const double dx = x_ref_[q] - x_ref_[f], dy = y_ref_[q] - y_ref_[f], dz = z_ref_[q] - z_ref_[f];
+          const double cut = Pp.r[f] + Pp.r[q] + 2.0 * dr + skin;
+          if (q != f && dx * dx + dy * dy + dz * dz < cut * cut)
+            added.push_back(pair_key(f, std::uint32_t(q)));
+        }
+    std::sort(added.begin(), added.end());
+    std::vector<std::uint64_t> keys(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      keys[k] = pair_key(pairs_.i[k], pairs_.j[k]);
+    std::vector<std::uint64_t> all;
+    all.reserve(keys.size() + added.size());
+    std::set_union(keys.begin(), keys.end(), added.begin(), added.end(), std::back_inserter(all));
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    if (all.size() != keys.size())
+      install_pairs(all);
+    for (unsigned w = 0; w < n_walls; ++w)
+      {
+        if (!walls_.present[w])
+          continue;
+        std::vector<std::uint32_t> near = wall_[w].p;
+        for (const std::uint32_t f : fast)
+          {
+            const double gap =
+              -wall_partner(w, walls_ref_, x_ref_[f], y_ref_[f], z_ref_[f], Pp.wall_radius(f) + dr).delta;
+            if (gap < skin && !std::binary_search(wall_[w].p.begin(), wall_[w].p.end(), f))
+              near.insert(std::upper_bound(near.begin(), near.end(), f), f);
+          }
+        if (near.size() != wall_[w].size())
+          install_wall_candidates(w, near);
+      }
+    ++counters_.list_extensions;
+    ++list_generation_;
+  }
+
+  void DemSystem::install_pairs(const std::vector<std::uint64_t> &keys)
+  {
+    const ParticleStore &Pp = particles_;
+    const std::size_t    n  = Pp.size();
+    // the sintering state exists once diffusion has been active (also when the
+    // run starts hot: set_temperature() then met an empty pair list)
+    const bool sintering_state = !pairs_.maxwell.empty() || diffusion_active_;
     PairContacts old = std::move(pairs_);
     PairContacts &P  = pairs_;
     P = PairContacts{};
@@ -243,50 +333,30 @@ namespace hotpress::dem
           incidence_[fill[P.j[k]]++] = std::uint32_t(2 * k + 1);
         }
     }
+  }
 
-    // --- wall candidates: particles within the skin of each wall ---
-    for (unsigned w = 0; w < n_walls; ++w)
+  void DemSystem::install_wall_candidates(const unsigned w, const std::vector<std::uint32_t> &near)
+  {
+    WallContacts  old_w = std::move(wall_[w]);
+    WallContacts &C     = wall_[w];
+    C                   = WallContacts{};
+    C.p                 = near;
+    const std::size_t mw = C.size();
+    C.sx.assign(mw, 0.0), C.sy.assign(mw, 0.0), C.sz.assign(mw, 0.0);
+    C.touching.assign(mw, 0);
+    for (auto *v : {&C.fx, &C.fy, &C.fz, &C.tx, &C.ty, &C.tz, &C.fn, &C.kn, &C.ft_axial})
+      v->assign(mw, 0.0);
+    std::size_t q = 0;
+    for (std::size_t k = 0; k < mw; ++k)
       {
-        WallContacts  old_w = std::move(wall_[w]);
-        WallContacts &C     = wall_[w];
-        C                   = WallContacts{};
-        if (!walls_.present[w])
-          continue;
-        for (std::size_t p = 0; p < n; ++p)
+        while (q < old_w.size() && old_w.p[q] < C.p[k])
+          ++q;
+        if (q < old_w.size() && old_w.p[q] == C.p[k])
           {
-            // the gap is minus the overlap of the wall contact
-            const double gap = -wall_partner(w, walls_, Pp.x[p], Pp.y[p], Pp.z[p], Pp.wall_radius(p)).delta;
-            if (gap < skin)
-              C.p.push_back(std::uint32_t(p));
-          }
-        const std::size_t mw = C.size();
-        C.sx.assign(mw, 0.0), C.sy.assign(mw, 0.0), C.sz.assign(mw, 0.0);
-        C.touching.assign(mw, 0);
-        for (auto *v : {&C.fx, &C.fy, &C.fz, &C.tx, &C.ty, &C.tz, &C.fn, &C.kn, &C.ft_axial})
-          v->assign(mw, 0.0);
-        std::size_t q = 0;
-        for (std::size_t k = 0; k < mw; ++k)
-          {
-            while (q < old_w.size() && old_w.p[q] < C.p[k])
-              ++q;
-            if (q < old_w.size() && old_w.p[q] == C.p[k])
-              {
-                C.sx[k] = old_w.sx[q], C.sy[k] = old_w.sy[q], C.sz[k] = old_w.sz[q];
-                C.touching[k] = old_w.touching[q];
-                C.fn[k] = old_w.fn[q], C.kn[k] = old_w.kn[q];
-              }
+            C.sx[k] = old_w.sx[q], C.sy[k] = old_w.sy[q], C.sz[k] = old_w.sz[q];
+            C.touching[k] = old_w.touching[q];
+            C.fn[k] = old_w.fn[q], C.kn[k] = old_w.kn[q];
           }
       }
-
-    x_ref_      = Pp.x;
-    y_ref_      = Pp.y;
-    z_ref_      = Pp.z;
-    scale_ref_  = radius_scale_;
-    growth_dr_  = 0.0;
-    walls_ref_  = walls_;
-    max_disp2_  = 0.0;
-    must_rebuild_ = false;
-    ++counters_.rebuilds;
-    ++list_generation_;
   }
 } // namespace hotpress::dem

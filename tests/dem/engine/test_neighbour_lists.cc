@@ -80,14 +80,14 @@ TEST(DemSystem, ABondPulledApartBreaksAtTheSeparationLimitWhateverTheSkin)
         if (s.counters().bonds_broken > 0)
           b.step = k, b.gap = P.x[1] - P.x[0] - P.r[0] - P.r[1];
       }
-    b.rebuilds = s.counters().rebuilds;
+    b.rebuilds = s.counters().rebuilds + s.counters().list_extensions;
     return b;
   };
   const double limit = DemParameters{}.sintering.bond_separation_limit * (1.0 + 1e-2); // (r(T)/r0 about 1.01)
   const Break  fine = pull(0.05e-6), wide = pull(2e-6);
   ASSERT_GE(fine.step, 0) << "the bond broke";
   EXPECT_EQ(fine.step, wide.step) << "the same step whatever the skin";
-  EXPECT_GT(fine.rebuilds, wide.rebuilds + 3) << "the small skin rebuilt the list while the gap opened";
+  EXPECT_GT(fine.rebuilds, wide.rebuilds + 3) << "the small skin updated the lists while the gap opened";
   EXPECT_GT(fine.gap, 0.99 * DemParameters{}.sintering.bond_separation_limit);
   EXPECT_LT(fine.gap, limit + 2.0 * 2.0 * v * dt) << "broken within a step of the limit";
 }
@@ -199,4 +199,80 @@ TEST(DemSystem, ListsFollowTheWallsAffineMotionWithoutRebuilds)
   // times the pair reach exceeds the skin
   EXPECT_LT(s.counters().rebuilds, 40u);
   EXPECT_GT(s.counters().rebuilds, 2u) << "the strain does call for rebuilds";
+}
+
+TEST(DemSystem, AFastParticleInAPackingAtRestExtendsTheListsInsteadOfRebuildingThem)
+{
+  // Spheres at rest on a grid in a die, one of them shot through the others
+  // (a rattler, and the particles it knocks on): the few that move far get
+  // their new neighbours listed, the others keep their references; every
+  // contact is listed at every step, and the motion is bitwise that of a
+  // rebuild at every step.
+  Random            rng(5);
+  std::vector<Ball> balls;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b)
+      for (int c = 0; c < 6; ++c)
+        balls.push_back({5.5e-6 * (a - 2), 5.5e-6 * (b - 2), 3e-6 + 5.5e-6 * c, 1.2e-6 + 1.2e-6 * rng.uniform()});
+  struct Run
+  {
+    std::vector<double> x, y, z;
+    std::uint64_t       rebuilds = 0, extensions = 0;
+    std::size_t         contacts = 0;
+  };
+  auto run = [&](const bool rebuild_every_step) {
+    DemParameters p = frictionless_undamped();
+    DemSystem     s(make_specimen(balls, 19e-6, 0.0, 36e-6), material::PowderMaterial{}, p);
+    s.set_gravity(0.0);
+    auto        &P  = s.particles_mutable();
+    const double dt = 0.5 * s.stable_time_step();
+    P.vx[0] = P.vy[0] = P.vz[0] = 3e-8 / dt; // 0.05 um a step, along the grid's diagonal
+    Run out;
+    for (int k = 0; k < 1500; ++k)
+      {
+        if (rebuild_every_step)
+          {
+            s.invalidate_neighbours();
+            s.step(dt);
+            continue;
+          }
+        // the lists the step used, against the positions its forces came from
+        const std::vector<double> x = P.x, y = P.y, z = P.z;
+        s.step(dt);
+        std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+        for (std::size_t c = 0; c < s.pairs().size(); ++c)
+          listed.insert({s.pairs().i[c], s.pairs().j[c]});
+        for (std::uint32_t i = 0; i < P.size(); ++i)
+          for (std::uint32_t j = i + 1; j < P.size(); ++j)
+            {
+              const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+              if (dx * dx + dy * dy + dz * dz < (P.r[i] + P.r[j]) * (P.r[i] + P.r[j]))
+                {
+                  ++out.contacts;
+                  EXPECT_TRUE(listed.count({i, j})) << "pair " << i << "-" << j << " touched unlisted, step " << k;
+                }
+            }
+        for (unsigned w = 0; w < n_walls; ++w)
+          {
+            std::set<std::uint32_t> on(s.wall_contacts(w).p.begin(), s.wall_contacts(w).p.end());
+            for (std::uint32_t q = 0; q < P.size(); ++q)
+              if (wall_partner(w, s.walls(), x[q], y[q], z[q], P.wall_radius(q)).delta > 0.0)
+                {
+                  ++out.contacts;
+                  EXPECT_TRUE(on.count(q)) << "particle " << q << " touched wall " << w << " unlisted, step " << k;
+                }
+          }
+      }
+    out.x = P.x, out.y = P.y, out.z = P.z;
+    out.rebuilds = s.counters().rebuilds, out.extensions = s.counters().list_extensions;
+    return out;
+  };
+  const Run extended = run(false), rebuilt = run(true);
+  EXPECT_GT(extended.contacts, 100u) << "the fast particle hit others and the walls";
+  EXPECT_GT(extended.extensions, 20u);
+  EXPECT_LT(extended.rebuilds, 5u) << "the plain bound would rebuild every 0.15 um of the fast particle's travel";
+  EXPECT_EQ(rebuilt.rebuilds, 1500u);
+  EXPECT_EQ(extended.x, rebuilt.x) << "bitwise";
+  EXPECT_EQ(extended.y, rebuilt.y) << "bitwise";
+  EXPECT_EQ(extended.z, rebuilt.z) << "bitwise";
 }
