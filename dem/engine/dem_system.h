@@ -44,6 +44,14 @@ namespace hotpress::dem
   /// arrays, sorted by (i, j), i < j. Per-contact constants, history and the
   /// last step's results live side by side (ARCHITECTURE.md 2: constants,
   /// kinematics and history are kept apart and passed explicitly).
+  /// A particle's centre and radius in one 32-byte record, for the contact
+  /// kernel's loads (pair_kernel.cc; a copy of the particle store's, made
+  /// each step).
+  struct alignas(32) PackedCentre
+  {
+    double x, y, z, r;
+  };
+
   struct PairContacts
   {
     enum Flag : std::uint8_t
@@ -255,6 +263,8 @@ namespace hotpress::dem
     /// state to every contact, in the sintering state to the bonds (without
     /// a tangential viscosity of the bonds).
     bool pair_kernel_applies(bool sintering) const;
+    /// centres_ from the particle store (pair_kernel.cc).
+    void pack_centres();
     /// The contact kernel: every bond that holds this step, into the
     /// per-contact buffers; marks them in kernel_done_ for
     /// compute_pair_forces, which takes the rest, to skip.
@@ -381,6 +391,9 @@ namespace hotpress::dem
     std::vector<std::size_t>   cross_count_;     ///< how many in each range
     std::uint64_t list_generation_ = 0, split_generation_ = ~std::uint64_t(0); ///< (a rebuild or restore: a new split)
     std::array<std::vector<double>, 12> kernel_results_; ///< their results by place in kernel_touching_
+    std::vector<PackedCentre> centres_;          ///< the particles' centres and radii, packed (pack_centres)
+    std::array<std::vector<double>, 13>        kernel_inputs_; ///< the touching contacts' inputs by place (cold kernel)
+    std::array<std::vector<std::uint32_t>, 2> kernel_ends_;   ///< their particles i, j by place
     bool                      kernel_pass_ = false;
     /// Whether bonds may hold friction springs (the activation interval ran
     /// or a state was restored): the bonds' kernel clears them once after it

@@ -19,7 +19,9 @@
 // lanes over the whole list lost to the general loop's early exit for the
 // pairs apart (69 against 64 ns a particle-step). apart_lanes therefore
 // computes only the overlap of every pair, settles the pairs apart and
-// compacts the touching ones; touching_lanes runs the Kelvin-Voigt law on
+// compacts the touching ones (on AVX-512, each particle's centre and radius
+// one 32-byte load from a packed copy, PackedCentre, and the touching
+// indices compressed in registers); touching_lanes runs the Kelvin-Voigt law on
 // those, and take_touching_results (integration.cc) copies the results to
 // the contacts, with one thread adding the forces to the particles in
 // contact order (docs/model.md section 6.6).
@@ -40,6 +42,10 @@
 #include "dem/engine/thread_shares.h"
 
 #include <cmath>
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#define HOTPRESS_PACKED_LANES 1
+#endif
 
 
 namespace hotpress::dem
@@ -88,17 +94,23 @@ namespace hotpress::dem
       double d, nx, ny, nz, delta, li, lj, vn;
       Vec3d  vt;
     };
+    /// The centres and radii of a pair's two particles.
+    struct Ends
+    {
+      double xi, yi, zi, ri, xj, yj, zj, rj;
+    };
     template <bool Tangential>
-    HOTPRESS_LANE Lane lane_kinematics(const KernelArrays &A, const std::uint32_t i, const std::uint32_t j)
+    HOTPRESS_LANE Lane lane_kinematics(const KernelArrays &A, const std::uint32_t i, const std::uint32_t j,
+                                       const Ends &e)
     {
       Lane         c;
-      const double dx = A.x[j] - A.x[i], dy = A.y[j] - A.y[i], dz = A.z[j] - A.z[i];
-      const double r_sum = A.r[i] + A.r[j];
+      const double dx = e.xj - e.xi, dy = e.yj - e.yi, dz = e.zj - e.zi;
+      const double r_sum = e.ri + e.rj;
       c.d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double inv_d = 1.0 / c.d;
       c.nx = dx * inv_d, c.ny = dy * inv_d, c.nz = dz * inv_d;
       c.delta = r_sum - c.d;
-      c.li    = 0.5 * (c.d + (A.r[i] - A.r[j]) * r_sum * inv_d), c.lj = c.d - c.li;
+      c.li    = 0.5 * (c.d + (e.ri - e.rj) * r_sum * inv_d), c.lj = c.d - c.li;
       double vrx = A.vx[i] - A.vx[j], vry = A.vy[i] - A.vy[j], vrz = A.vz[i] - A.vz[j];
       if constexpr (Tangential)
         {
@@ -109,6 +121,12 @@ namespace hotpress::dem
       c.vn = vrx * c.nx + vry * c.ny + vrz * c.nz;
       c.vt = {vrx - c.vn * c.nx, vry - c.vn * c.ny, vrz - c.vn * c.nz};
       return c;
+    }
+    /// The same, the centres gathered from the particle store.
+    template <bool Tangential>
+    HOTPRESS_LANE Lane lane_kinematics(const KernelArrays &A, const std::uint32_t i, const std::uint32_t j)
+    {
+      return lane_kinematics<Tangential>(A, i, j, {A.x[i], A.y[i], A.z[i], A.r[i], A.x[j], A.y[j], A.z[j], A.r[j]});
     }
 
     /// The force buffers of contact k: on i -F_n n + F_t; torque arms l_i n x F_t
@@ -216,6 +234,40 @@ namespace hotpress::dem
         }
     }
 
+#ifdef HOTPRESS_PACKED_LANES
+    /// x, y, z, r of eight particles on vector lanes.
+    struct Centres8
+    {
+      __m512d x, y, z, r;
+    };
+    /// The centres of particles idx[0..8): eight 32-byte loads and a 8 x 4
+    /// transpose (moves only: no rounding).
+    HOTPRESS_LANE Centres8 centres8(const PackedCentre *__restrict c, const std::uint32_t *__restrict idx)
+    {
+      const auto load = [&](const int l) { return _mm256_load_pd(&c[idx[l]].x); };
+      const auto pair = [&](const int lo, const int hi) {
+        return _mm512_insertf64x4(_mm512_castpd256_pd512(load(lo)), load(hi), 1);
+      };
+      // P0 = [c0 | c2], P1 = [c1 | c3], P2 = [c4 | c6], P3 = [c5 | c7]
+      const __m512d p0 = pair(0, 2), p1 = pair(1, 3), p2 = pair(4, 6), p3 = pair(5, 7);
+      // (x0 x1)(z0 z1)(x2 x3)(z2 z3), (x4 x5)(z4 z5)(x6 x7)(z6 z7); y and r alike
+      const __m512d t0 = _mm512_unpacklo_pd(p0, p1), t1 = _mm512_unpackhi_pd(p0, p1);
+      const __m512d t2 = _mm512_unpacklo_pd(p2, p3), t3 = _mm512_unpackhi_pd(p2, p3);
+      return {_mm512_shuffle_f64x2(t0, t2, 0x88), _mm512_shuffle_f64x2(t1, t3, 0x88),
+              _mm512_shuffle_f64x2(t0, t2, 0xDD), _mm512_shuffle_f64x2(t1, t3, 0xDD)};
+    }
+#endif
+
+    /// What the second pass of the cold state reads of its touching
+    /// contacts, by their place m in the compacted list (written by the
+    /// first pass, which loads them anyway: contiguous reads for the law's
+    /// lanes instead of gathers).
+    struct TouchingInputs
+    {
+      double        *xi, *yi, *zi, *ri, *xj, *yj, *zj, *rj, *sqrt_R0, *m_star, *sx, *sy, *sz;
+      std::uint32_t *i, *j;
+    };
+
     /// The cold state, first pass over the contacts [begin, end): which
     /// touch (delta = r_i + r_j - d > 0, the overlap the second pass
     /// computes with the same operations); the others lose their history
@@ -224,28 +276,77 @@ namespace hotpress::dem
     /// nobody reads their force buffers: the forces are added from the
     /// compacted results of the touching ones).
     /// Returns how many touch; their indices go to touching[0, n) in
-    /// increasing order. (Not inlined: inlined into compute_cold_kernel the
-    /// one-thread cold step ran 3.5 % slower, 48.0-48.4 against 46.5-46.6 ns.)
-    __attribute__((noinline)) std::size_t apart_lanes(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
-                            std::uint32_t *__restrict touching)
+    /// increasing order, their inputs to @p in at the same places. (Not
+    /// inlined: inlined into compute_cold_kernel the one-thread cold step ran
+    /// 3.5 % slower, 48.0-48.4 against 46.5-46.6 ns.)
+    __attribute__((noinline)) std::size_t apart_lanes(const KernelArrays &arrays, const PackedCentre *__restrict c,
+                                                      const std::size_t begin, const std::size_t end,
+                                                      std::uint32_t *__restrict touching, const TouchingInputs &in)
     {
-      const KernelArrays A = arrays;
+      const KernelArrays   A = arrays;
+      const TouchingInputs I = in;
+      std::size_t          k = begin, n = 0;
+#ifdef HOTPRESS_PACKED_LANES
+      // Eight pairs at a time, each particle's centre and radius one 32-byte
+      // load (instead of four gathers, most of this pass's time), turned
+      // into vectors of x, y, z, r by a transpose; the arithmetic is the
+      // scalar loop's below, operation for operation (the same bits). The
+      // touching lanes are compressed in registers to the inputs (room:
+      // n + 8 <= k - begin + 8 <= end - begin).
+      const __m512d zero = _mm512_setzero_pd();
+      const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+      for (; k + 8 <= end; k += 8)
+        {
+          const Centres8 a = centres8(c, A.i + k), b = centres8(c, A.j + k);
+          const __m512d  dx = _mm512_sub_pd(b.x, a.x), dy = _mm512_sub_pd(b.y, a.y), dz = _mm512_sub_pd(b.z, a.z);
+          const __m512d  d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                            _mm512_mul_pd(dz, dz));
+          const __m512d  gap = _mm512_sub_pd(_mm512_add_pd(a.r, b.r), _mm512_sqrt_pd(d2));
+          const __mmask8 on  = _mm512_cmp_pd_mask(gap, zero, _CMP_GT_OQ);
+          const auto     keep = [&](double *to, const __m512d v) {
+            _mm512_storeu_pd(to + n, _mm512_maskz_compress_pd(on, v));
+          };
+          keep(I.xi, a.x), keep(I.yi, a.y), keep(I.zi, a.z), keep(I.ri, a.r);
+          keep(I.xj, b.x), keep(I.yj, b.y), keep(I.zj, b.z), keep(I.rj, b.r);
+          keep(I.sqrt_R0, _mm512_loadu_pd(A.sqrt_R0 + k)), keep(I.m_star, _mm512_loadu_pd(A.m_star + k));
+          keep(I.sx, _mm512_loadu_pd(A.sx + k)), keep(I.sy, _mm512_loadu_pd(A.sy + k));
+          keep(I.sz, _mm512_loadu_pd(A.sz + k));
+          const auto keep_index = [&](std::uint32_t *to, const __m256i v) {
+            _mm256_storeu_si256(reinterpret_cast<__m256i *>(to + n), _mm256_maskz_compress_epi32(on, v));
+          };
+          keep_index(I.i, _mm256_loadu_si256(reinterpret_cast<const __m256i *>(A.i + k)));
+          keep_index(I.j, _mm256_loadu_si256(reinterpret_cast<const __m256i *>(A.j + k)));
+          keep_index(touching, _mm256_add_epi32(_mm256_set1_epi32(int(k)), lane));
+          const __m128i bytes = _mm_maskz_set1_epi8(on, PairContacts::touching);
+          _mm_storel_epi64(reinterpret_cast<__m128i *>(A.done + k), _mm_maskz_set1_epi8(on, 1));
+          _mm_storel_epi64(reinterpret_cast<__m128i *>(A.flags + k), bytes);
+          const __mmask8 off = static_cast<__mmask8>(~on);
+          _mm512_mask_storeu_pd(A.sx + k, off, zero), _mm512_mask_storeu_pd(A.sy + k, off, zero);
+          _mm512_mask_storeu_pd(A.sz + k, off, zero), _mm512_mask_storeu_pd(A.fn + k, off, zero);
+          n += std::size_t(__builtin_popcount(on));
+        }
+#endif
+      const std::size_t rest = k;
 #pragma GCC ivdep
-      for (std::size_t k = begin; k < end; ++k)
+      for (; k < end; ++k)
         {
           const std::uint32_t i = A.i[k], j = A.j[k];
           const double dx = A.x[j] - A.x[i], dy = A.y[j] - A.y[i], dz = A.z[j] - A.z[i];
           const bool   on = (A.r[i] + A.r[j]) - std::sqrt(dx * dx + dy * dy + dz * dz) > 0.0;
           A.done[k]       = on;
           A.flags[k]      = on ? PairContacts::touching : 0;
-          if (!on)
-            A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0, A.fn[k] = 0.0;
         }
       // (a loop of its own: the compaction does not vectorise)
-      std::size_t n = 0;
-      for (std::size_t k = begin; k < end; ++k)
+      for (k = rest; k < end; ++k)
         {
-          touching[n] = std::uint32_t(k);
+          const std::uint32_t i = A.i[k], j = A.j[k];
+          touching[n] = std::uint32_t(k), I.i[n] = i, I.j[n] = j;
+          I.xi[n] = A.x[i], I.yi[n] = A.y[i], I.zi[n] = A.z[i], I.ri[n] = A.r[i];
+          I.xj[n] = A.x[j], I.yj[n] = A.y[j], I.zj[n] = A.z[j], I.rj[n] = A.r[j];
+          I.sqrt_R0[n] = A.sqrt_R0[k], I.m_star[n] = A.m_star[k];
+          I.sx[n] = A.sx[k], I.sy[n] = A.sy[k], I.sz[n] = A.sz[k];
+          if (!A.done[k])
+            A.sx[k] = 0.0, A.sy[k] = 0.0, A.sz[k] = 0.0, A.fn[k] = 0.0;
           n += A.done[k];
         }
       return n;
@@ -263,11 +364,11 @@ namespace hotpress::dem
     /// Hertz spring, damping, no tension, the Coulomb spring of
     /// coulomb_friction.h in its branch-free form) of the touching contacts
     /// touching[0, n), eight at a time, their state gathered by contact.
-    void touching_lanes(const KernelArrays &arrays, const KernelConstants &C,
-                        const std::uint32_t *__restrict touching, const std::size_t n,
-                        const TouchingResults &results)
+    void touching_lanes(const KernelArrays &arrays, const KernelConstants &C, const TouchingInputs &in,
+                        const std::size_t n, const TouchingResults &results)
     {
       const KernelArrays    A  = arrays;
+      const TouchingInputs  I  = in;
       const TouchingResults R  = results;
       const double          dt = C.dt, E_star = C.E_star, sqrt_s = C.sqrt_s;
       const double          kt_factor = C.kv->tangential_stiffness_factor(C.E_star, C.G_star); // k_t = factor a_H
@@ -275,14 +376,14 @@ namespace hotpress::dem
 #pragma GCC ivdep
       for (std::size_t m = 0; m < n; ++m)
         {
-          const std::uint32_t k = touching[m];
-          const Lane          c = lane_kinematics<true>(A, A.i[k], A.j[k]);
-          const double sqrt_R = A.sqrt_R0[k] * sqrt_s, m_star = A.m_star[k];
+          const Lane   c = lane_kinematics<true>(A, I.i[m], I.j[m],
+                                                 {I.xi[m], I.yi[m], I.zi[m], I.ri[m], I.xj[m], I.yj[m], I.zj[m], I.rj[m]});
+          const double sqrt_R = I.sqrt_R0[m] * sqrt_s, m_star = I.m_star[m];
           const double a_H    = HertzNormal::contact_radius_from_sqrt(sqrt_R, c.delta);
           const double k_n    = KelvinVoigt::normal_stiffness(E_star, a_H);
           const double Fe     = HertzNormal::force_from_stiffness(k_n, c.delta);
           const double Fn     = std::max(Fe + law.damping().force(m_star, k_n, c.vn), 0.0);
-          Vec3d        spring{A.sx[k], A.sy[k], A.sz[k]};
+          Vec3d        spring{I.sx[m], I.sy[m], I.sz[m]};
           bool         sliding;
           const Vec3d  Ft = law.friction().template update<true>(spring, {c.nx, c.ny, c.nz}, c.vt, dt,
                                                                   kt_factor * a_H, m_star, Fn, sliding);
@@ -304,6 +405,14 @@ namespace hotpress::dem
            (!sintering || parameters_.sintering.tangential_viscosity_fraction == 0.0);
   }
 
+  void DemSystem::pack_centres()
+  {
+    const ParticleStore &P = particles_;
+    centres_.resize(P.size());
+    for (std::size_t p = 0; p < P.size(); ++p)
+      centres_[p] = {P.x[p], P.y[p], P.z[p], P.r[p]};
+  }
+
   void DemSystem::compute_cold_kernel(const double dt, const bool scatter)
   {
     const std::size_t n_pairs = pairs_.size();
@@ -311,10 +420,15 @@ namespace hotpress::dem
     kernel_touching_.resize(n_pairs);
     for (auto &v : kernel_results_)
       v.resize(n_pairs);
+    for (auto &v : kernel_inputs_)
+      v.resize(n_pairs);
+    for (auto &v : kernel_ends_)
+      v.resize(n_pairs);
     const KernelArrays    A = kernel_arrays(particles_, pairs_, kernel_done_.data(), nullptr);
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
+    pack_centres();
     // each thread its ranges of the list (split_contacts; one thread: the
     // whole list), compacted into their part of kernel_touching_ and of the
     // results (and the walls' contacts, in the same region)
@@ -328,12 +442,16 @@ namespace hotpress::dem
         {
           const std::size_t begin = split_contact_[r], end = split_contact_[r + 1];
           std::uint32_t    *touching = kernel_touching_.data() + begin;
-          const std::size_t n        = apart_lanes(A, begin, end, touching);
+          auto              at       = [&](const std::size_t f) { return kernel_inputs_[f].data() + begin; };
+          const TouchingInputs I{at(0), at(1), at(2),  at(3),  at(4),  at(5),  at(6),
+                                 at(7), at(8), at(9), at(10), at(11), at(12),
+                                 kernel_ends_[0].data() + begin, kernel_ends_[1].data() + begin};
+          const std::size_t n = apart_lanes(A, centres_.data(), begin, end, touching, I);
           const TouchingResults R{Rv[0].data() + begin, Rv[1].data() + begin, Rv[2].data() + begin,
                                   Rv[3].data() + begin, Rv[4].data() + begin, Rv[5].data() + begin,
                                   Rv[6].data() + begin, Rv[7].data() + begin, Rv[8].data() + begin,
                                   Rv[9].data() + begin, Rv[10].data() + begin, Rv[11].data() + begin};
-          touching_lanes(A, C, touching, n, R);
+          touching_lanes(A, C, I, n, R);
           // back to the contacts (integration.cc)
           take_touching_results(touching, n, begin, scatter, r);
           touching_count_[r] = n;
