@@ -140,14 +140,45 @@ namespace hotpress::dem
       A.li[k] = c.li, A.lj[k] = c.lj;
     }
 
-    /// The bonds of [begin, end) (maxwell_sintering.h), flowing or frozen;
-    /// each bond that holds is done, one that breaks now is left to the
-    /// general loop. Fading (the smooth activation has not ended): the
-    /// bond's friction spring is left to fading_lanes, which this loop
-    /// hands the spring force F_M.
+    /// A block of the bonds' kernel: its contacts' geometry, by place in the
+    /// block (bond_geometry), for the law's pass (bond_lanes).
+    constexpr std::size_t bond_block = 256;
+    struct BondGeometry
+    {
+      double delta[bond_block], vn[bond_block], nx[bond_block], ny[bond_block], nz[bond_block];
+      double r_small[bond_block], li[bond_block], lj[bond_block];
+    };
+
+    /// The kinematics of the contacts [begin, end), at most bond_block, into
+    /// @p g. (A pass of its own: with the gathers of the particles' state and
+    /// the Maxwell update in one loop, its values exceed the vector registers
+    /// and most of the loop's time went to spilling them.)
+    template <bool Fading>
+    void bond_geometry(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
+                       BondGeometry &__restrict g)
+    {
+      const KernelArrays A = arrays;
+#pragma GCC ivdep
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = A.i[k], j = A.j[k];
+          const Lane          c = lane_kinematics<false>(A, i, j);
+          const std::size_t   b = k - begin;
+          g.delta[b] = c.delta, g.vn[b] = c.vn, g.nx[b] = c.nx, g.ny[b] = c.ny, g.nz[b] = c.nz;
+          g.r_small[b] = std::min(A.r[i], A.r[j]);
+          if constexpr (Fading)
+            g.li[b] = c.li, g.lj[b] = c.lj;
+        }
+    }
+
+    /// The bonds of [begin, end) (maxwell_sintering.h), flowing or frozen,
+    /// their geometry from bond_geometry in @p g; each bond that holds is
+    /// done, one that breaks now is left to the general loop. Fading (the
+    /// smooth activation has not ended): the bond's friction spring is left
+    /// to fading_lanes, which this loop hands the spring force F_M.
     template <bool Flowing, bool Fading>
-    void bond_lanes(const KernelArrays &arrays, const KernelConstants &C, const std::size_t begin,
-                    const std::size_t end)
+    void bond_law(const KernelArrays &arrays, const KernelConstants &C, const std::size_t begin,
+                  const std::size_t end, const BondGeometry &__restrict g)
     {
       // a copy of the pointers in registers: the byte stores (flags) could
       // otherwise alias them, and the loop would reload them at every contact
@@ -157,43 +188,75 @@ namespace hotpress::dem
 #pragma GCC ivdep
       for (std::size_t k = begin; k < end; ++k)
         {
+          const std::size_t   b      = k - begin;
           const std::int64_t  flags  = A.flags[k]; // (widened: masks of the width of the doubles)
           const bool          bonded = (flags & PairContacts::bonded) != 0;
-          const std::uint32_t i = A.i[k], j = A.j[k];
-          const Lane          c = lane_kinematics<false>(A, i, j);
+          const double        delta  = g.delta[b];
           const double sqrt_R = A.sqrt_R0[k] * sqrt_s, m_star = A.m_star[k];
           const double rbar   = 2.0 * sqrt_R * sqrt_R;
           double dv = A.delta_v[k], de = A.delta_e[k], nk = A.neck[k], dm = A.delta_max[k];
           double nl = A.neck_law[k], cap = A.capped[k];
           const MaxwellSintering::Result res =
-            law.step_fields(dv, de, nk, dm, nl, cap, c.delta, c.vn, dt, E_star, sqrt_R, rbar,
-                            law.neck_cap(rbar, std::min(A.r[i], A.r[j])), m_star, D_eff, Flowing, s,
-                            C.w_act);
+            law.step_fields(dv, de, nk, dm, nl, cap, delta, g.vn[b], dt, E_star, sqrt_R, rbar,
+                            law.neck_cap(rbar, g.r_small[b]), m_star, D_eff, Flowing, s, C.w_act);
           // (a bond pulled apart beyond the separation limit, or breaking by
           // tension, goes to the general loop)
-          const bool done = bonded & !law.breaks(nk, cap, res, Flowing, s) & !law.pulled_apart(c.delta, s);
+          const bool done = bonded & !law.breaks(nk, cap, res, Flowing, s) & !law.pulled_apart(delta, s);
           A.done[k]       = done; // (every lane: the general loop takes the rest)
           if (done)
             {
-              A.flags[k] = static_cast<std::uint8_t>((c.delta > 0.0 ? PairContacts::touching : 0) |
+              A.flags[k] = static_cast<std::uint8_t>((delta > 0.0 ? PairContacts::touching : 0) |
                                                      PairContacts::bonded);
               A.delta_v[k] = dv, A.delta_e[k] = de, A.neck[k] = nk, A.delta_max[k] = dm;
               A.neck_law[k] = nl, A.capped[k] = cap;
               if constexpr (Fading)
                 {
                   A.spring_force[k] = res.spring_force;
+                  Lane c;
+                  c.nx = g.nx[b], c.ny = g.ny[b], c.nz = g.nz[b], c.li = g.li[b], c.lj = g.lj[b];
                   store_force(A, k, c, res.normal_force, 0.0, 0.0, 0.0);
                 }
               else
                 {
-                  // the normal force alone: a bond's friction spring and its
-                  // torque arms' products c = n x F_t hold zeros here
-                  // (compute_pair_kernel), which it need not write again
-                  const double Fn = res.normal_force;
-                  A.fn[k] = Fn;
-                  A.fx[k] = -Fn * c.nx, A.fy[k] = -Fn * c.ny, A.fz[k] = -Fn * c.nz;
+                  // the normal force alone (its vector: bond_forces)
+                  A.fn[k] = res.normal_force;
                 }
             }
+        }
+    }
+
+    /// The force vectors -F_n n of the bonds bond_law completed in [begin,
+    /// end) without their fading spring (a bond's friction spring and its
+    /// torque arms' products c = n x F_t hold zeros then, compute_pair_kernel,
+    /// which need not be written again). (A pass of its own: n kept through
+    /// the Maxwell update was three more values for the registers.)
+    void bond_forces(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
+                     const BondGeometry &__restrict g)
+    {
+      const KernelArrays A = arrays;
+#pragma GCC ivdep
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::size_t b  = k - begin;
+          const double      Fn = A.fn[k];
+          if (A.done[k])
+            A.fx[k] = -Fn * g.nx[b], A.fy[k] = -Fn * g.ny[b], A.fz[k] = -Fn * g.nz[b];
+        }
+    }
+
+    /// The bonds of [begin, end), block by block: the geometry, then the law.
+    template <bool Flowing, bool Fading>
+    void bond_lanes(const KernelArrays &A, const KernelConstants &C, const std::size_t begin,
+                    const std::size_t end)
+    {
+      BondGeometry g;
+      for (std::size_t b = begin; b < end; b += bond_block)
+        {
+          const std::size_t e = std::min(end, b + bond_block);
+          bond_geometry<Fading>(A, b, e, g);
+          bond_law<Flowing, Fading>(A, C, b, e, g);
+          if constexpr (!Fading)
+            bond_forces(A, b, e, g);
         }
     }
 
