@@ -263,8 +263,8 @@ namespace hotpress::dem
     /// state to every contact, in the sintering state to the bonds (without
     /// a tangential viscosity of the bonds).
     bool pair_kernel_applies(bool sintering) const;
-    /// centres_ from the particle store (pair_kernel.cc).
-    void pack_centres();
+    /// centres_ (and velocities_) from the particle store (pair_kernel.cc).
+    void pack_centres(bool with_velocities);
     /// The contact kernel: every bond that holds this step, into the
     /// per-contact buffers; marks them in kernel_done_ for
     /// compute_pair_forces, which takes the rest, to skip.
@@ -392,6 +392,7 @@ namespace hotpress::dem
     std::uint64_t list_generation_ = 0, split_generation_ = ~std::uint64_t(0); ///< (a rebuild or restore: a new split)
     std::array<std::vector<double>, 12> kernel_results_; ///< their results by place in kernel_touching_
     std::vector<PackedCentre> centres_;          ///< the particles' centres and radii, packed (pack_centres)
+    std::vector<PackedCentre> velocities_;       ///< their velocities (vx, vy, vz, 0), packed alike
     std::array<std::vector<double>, 13>        kernel_inputs_; ///< the touching contacts' inputs by place (cold kernel)
     std::array<std::vector<std::uint32_t>, 2> kernel_ends_;   ///< their particles i, j by place
     bool                      kernel_pass_ = false;

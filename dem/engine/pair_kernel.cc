@@ -140,6 +140,31 @@ namespace hotpress::dem
       A.li[k] = c.li, A.lj[k] = c.lj;
     }
 
+#ifdef HOTPRESS_PACKED_LANES
+    /// x, y, z, r of eight particles on vector lanes (or vx, vy, vz, 0 of
+    /// their packed velocities).
+    struct Centres8
+    {
+      __m512d x, y, z, r;
+    };
+    /// The centres of particles idx[0..8): eight 32-byte loads and a 8 x 4
+    /// transpose (moves only: no rounding).
+    HOTPRESS_LANE Centres8 centres8(const PackedCentre *__restrict c, const std::uint32_t *__restrict idx)
+    {
+      const auto load = [&](const int l) { return _mm256_load_pd(&c[idx[l]].x); };
+      const auto pair = [&](const int lo, const int hi) {
+        return _mm512_insertf64x4(_mm512_castpd256_pd512(load(lo)), load(hi), 1);
+      };
+      // P0 = [c0 | c2], P1 = [c1 | c3], P2 = [c4 | c6], P3 = [c5 | c7]
+      const __m512d p0 = pair(0, 2), p1 = pair(1, 3), p2 = pair(4, 6), p3 = pair(5, 7);
+      // (x0 x1)(z0 z1)(x2 x3)(z2 z3), (x4 x5)(z4 z5)(x6 x7)(z6 z7); y and r alike
+      const __m512d t0 = _mm512_unpacklo_pd(p0, p1), t1 = _mm512_unpackhi_pd(p0, p1);
+      const __m512d t2 = _mm512_unpacklo_pd(p2, p3), t3 = _mm512_unpackhi_pd(p2, p3);
+      return {_mm512_shuffle_f64x2(t0, t2, 0x88), _mm512_shuffle_f64x2(t1, t3, 0x88),
+              _mm512_shuffle_f64x2(t0, t2, 0xDD), _mm512_shuffle_f64x2(t1, t3, 0xDD)};
+    }
+#endif
+
     /// A block of the bonds' kernel: its contacts' geometry, by place in the
     /// block (bond_geometry), for the law's pass (bond_lanes).
     constexpr std::size_t bond_block = 256;
@@ -154,12 +179,40 @@ namespace hotpress::dem
     /// the Maxwell update in one loop, its values exceed the vector registers
     /// and most of the loop's time went to spilling them.)
     template <bool Fading>
-    void bond_geometry(const KernelArrays &arrays, const std::size_t begin, const std::size_t end,
+    void bond_geometry(const KernelArrays &arrays, const PackedCentre *__restrict centres,
+                       const PackedCentre *__restrict velocities, const std::size_t begin, const std::size_t end,
                        BondGeometry &__restrict g)
     {
       const KernelArrays A = arrays;
+      std::size_t        k = begin;
+#ifdef HOTPRESS_PACKED_LANES
+      // Eight contacts at a time, the centres and velocities from their packed
+      // records (as apart_lanes), the arithmetic lane_kinematics' operation
+      // for operation (the same bits as the scalar loop below).
+      if constexpr (!Fading)
+        for (; k + 8 <= end; k += 8)
+          {
+            const std::size_t b  = k - begin;
+            const Centres8    ci = centres8(centres, A.i + k), cj = centres8(centres, A.j + k);
+            const Centres8    vi = centres8(velocities, A.i + k), vj = centres8(velocities, A.j + k);
+            const __m512d dx = _mm512_sub_pd(cj.x, ci.x), dy = _mm512_sub_pd(cj.y, ci.y), dz = _mm512_sub_pd(cj.z, ci.z);
+            const __m512d r_sum = _mm512_add_pd(ci.r, cj.r);
+            const __m512d d     = _mm512_sqrt_pd(_mm512_add_pd(
+              _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz)));
+            const __m512d inv_d = _mm512_div_pd(_mm512_set1_pd(1.0), d);
+            const __m512d nx = _mm512_mul_pd(dx, inv_d), ny = _mm512_mul_pd(dy, inv_d), nz = _mm512_mul_pd(dz, inv_d);
+            const __m512d vrx = _mm512_sub_pd(vi.x, vj.x), vry = _mm512_sub_pd(vi.y, vj.y), vrz = _mm512_sub_pd(vi.z, vj.z);
+            const __m512d vn  = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vry, ny)),
+                                              _mm512_mul_pd(vrz, nz));
+            _mm512_storeu_pd(g.delta + b, _mm512_sub_pd(r_sum, d)), _mm512_storeu_pd(g.vn + b, vn);
+            _mm512_storeu_pd(g.nx + b, nx), _mm512_storeu_pd(g.ny + b, ny), _mm512_storeu_pd(g.nz + b, nz);
+            _mm512_storeu_pd(g.r_small + b, _mm512_min_pd(cj.r, ci.r)); // std::min(r_i, r_j): r_j < r_i ? r_j : r_i
+          }
+#else
+      (void)centres, (void)velocities;
+#endif
 #pragma GCC ivdep
-      for (std::size_t k = begin; k < end; ++k)
+      for (; k < end; ++k)
         {
           const std::uint32_t i = A.i[k], j = A.j[k];
           const Lane          c = lane_kinematics<false>(A, i, j);
@@ -246,14 +299,14 @@ namespace hotpress::dem
 
     /// The bonds of [begin, end), block by block: the geometry, then the law.
     template <bool Flowing, bool Fading>
-    void bond_lanes(const KernelArrays &A, const KernelConstants &C, const std::size_t begin,
-                    const std::size_t end)
+    void bond_lanes(const KernelArrays &A, const KernelConstants &C, const PackedCentre *centres,
+                    const PackedCentre *velocities, const std::size_t begin, const std::size_t end)
     {
       BondGeometry g;
       for (std::size_t b = begin; b < end; b += bond_block)
         {
           const std::size_t e = std::min(end, b + bond_block);
-          bond_geometry<Fading>(A, b, e, g);
+          bond_geometry<Fading>(A, centres, velocities, b, e, g);
           bond_law<Flowing, Fading>(A, C, b, e, g);
           if constexpr (!Fading)
             bond_forces(A, b, e, g);
@@ -297,29 +350,6 @@ namespace hotpress::dem
         }
     }
 
-#ifdef HOTPRESS_PACKED_LANES
-    /// x, y, z, r of eight particles on vector lanes.
-    struct Centres8
-    {
-      __m512d x, y, z, r;
-    };
-    /// The centres of particles idx[0..8): eight 32-byte loads and a 8 x 4
-    /// transpose (moves only: no rounding).
-    HOTPRESS_LANE Centres8 centres8(const PackedCentre *__restrict c, const std::uint32_t *__restrict idx)
-    {
-      const auto load = [&](const int l) { return _mm256_load_pd(&c[idx[l]].x); };
-      const auto pair = [&](const int lo, const int hi) {
-        return _mm512_insertf64x4(_mm512_castpd256_pd512(load(lo)), load(hi), 1);
-      };
-      // P0 = [c0 | c2], P1 = [c1 | c3], P2 = [c4 | c6], P3 = [c5 | c7]
-      const __m512d p0 = pair(0, 2), p1 = pair(1, 3), p2 = pair(4, 6), p3 = pair(5, 7);
-      // (x0 x1)(z0 z1)(x2 x3)(z2 z3), (x4 x5)(z4 z5)(x6 x7)(z6 z7); y and r alike
-      const __m512d t0 = _mm512_unpacklo_pd(p0, p1), t1 = _mm512_unpackhi_pd(p0, p1);
-      const __m512d t2 = _mm512_unpacklo_pd(p2, p3), t3 = _mm512_unpackhi_pd(p2, p3);
-      return {_mm512_shuffle_f64x2(t0, t2, 0x88), _mm512_shuffle_f64x2(t1, t3, 0x88),
-              _mm512_shuffle_f64x2(t0, t2, 0xDD), _mm512_shuffle_f64x2(t1, t3, 0xDD)};
-    }
-#endif
 
     /// What the second pass of the cold state reads of its touching
     /// contacts, by their place m in the compacted list (written by the
@@ -468,12 +498,17 @@ namespace hotpress::dem
            (!sintering || parameters_.sintering.tangential_viscosity_fraction == 0.0);
   }
 
-  void DemSystem::pack_centres()
+  void DemSystem::pack_centres(const bool with_velocities)
   {
     const ParticleStore &P = particles_;
     centres_.resize(P.size());
     for (std::size_t p = 0; p < P.size(); ++p)
       centres_[p] = {P.x[p], P.y[p], P.z[p], P.r[p]};
+    if (!with_velocities)
+      return;
+    velocities_.resize(P.size());
+    for (std::size_t p = 0; p < P.size(); ++p)
+      velocities_[p] = {P.vx[p], P.vy[p], P.vz[p], 0.0};
   }
 
   void DemSystem::compute_cold_kernel(const double dt, const bool scatter)
@@ -491,7 +526,7 @@ namespace hotpress::dem
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
-    pack_centres();
+    pack_centres(false);
     // each thread its ranges of the list (split_contacts; one thread: the
     // whole list), compacted into their part of kernel_touching_ and of the
     // results (and the walls' contacts, in the same region)
@@ -549,6 +584,7 @@ namespace hotpress::dem
             P.sx[k] = P.sy[k] = P.sz[k] = P.cx[k] = P.cy[k] = P.cz[k] = 0.0;
         bond_springs_set_ = false;
       }
+    pack_centres(true);
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
     // each thread its share of the list, the same for both loops
@@ -558,7 +594,7 @@ namespace hotpress::dem
       if (threads_ > 1)
         zero_particle_sums(t, T);
       const auto [begin, end] = thread_share(n_pairs, t, T);
-      bonds(A, C, begin, end);
+      bonds(A, C, centres_.data(), velocities_.data(), begin, end);
       if (fading)
         fading_lanes(A, C, begin, end);
     });
