@@ -263,8 +263,9 @@ namespace hotpress::dem
     /// state to every contact, in the sintering state to the bonds (without
     /// a tangential viscosity of the bonds).
     bool pair_kernel_applies(bool sintering) const;
-    /// centres_ (and velocities_) from the particle store (pair_kernel.cc).
-    void pack_centres(bool with_velocities);
+    /// Thread t of T's share of centres_ (and velocities_) from the
+    /// particle store (pair_kernel.cc; sized by the caller).
+    void pack_centres(bool with_velocities, int t, int T);
     /// The contact kernel: every bond that holds this step, into the
     /// per-contact buffers; marks them in kernel_done_ for
     /// compute_pair_forces, which takes the rest, to skip.

@@ -498,17 +498,17 @@ namespace hotpress::dem
            (!sintering || parameters_.sintering.tangential_viscosity_fraction == 0.0);
   }
 
-  void DemSystem::pack_centres(const bool with_velocities)
+  void DemSystem::pack_centres(const bool with_velocities, const int t, const int T)
   {
-    const ParticleStore &P = particles_;
-    centres_.resize(P.size());
-    for (std::size_t p = 0; p < P.size(); ++p)
+    // (each thread its share of the particles; the kernels' regions then
+    // wait at a barrier before reading any)
+    const ParticleStore &P            = particles_;
+    const auto [begin, end]           = thread_share(P.size(), t, T);
+    for (std::size_t p = begin; p < end; ++p)
       centres_[p] = {P.x[p], P.y[p], P.z[p], P.r[p]};
-    if (!with_velocities)
-      return;
-    velocities_.resize(P.size());
-    for (std::size_t p = 0; p < P.size(); ++p)
-      velocities_[p] = {P.vx[p], P.vy[p], P.vz[p], 0.0};
+    if (with_velocities)
+      for (std::size_t p = begin; p < end; ++p)
+        velocities_[p] = {P.vx[p], P.vy[p], P.vz[p], 0.0};
   }
 
   void DemSystem::compute_cold_kernel(const double dt, const bool scatter)
@@ -526,16 +526,18 @@ namespace hotpress::dem
     const KernelConstants C{dt, E_star_pp_, G_star_pp_, sqrt_scale_, radius_scale_, D_eff_,
                             activation_reached_, &pair_law_, maxwell_.get()};
     auto &Rv = kernel_results_;
-    pack_centres(false);
+    centres_.resize(particles_.size());
     // each thread its ranges of the list (split_contacts; one thread: the
     // whole list), compacted into their part of kernel_touching_ and of the
     // results (and the walls' contacts, in the same region)
     const std::size_t ranges = split_contact_.size() - 1;
     touching_count_.resize(ranges);
     for_each_thread(threads_, [&](const int t, const int T) {
+      pack_centres(false, t, T);
       compute_wall_kernel_shares(dt, t, T);
       if (!scatter)
         zero_particle_sums(t, T);
+#pragma omp barrier
       for (std::size_t r = std::size_t(t); r < ranges; r += std::size_t(T))
         {
           const std::size_t begin = split_contact_[r], end = split_contact_[r + 1];
@@ -584,15 +586,17 @@ namespace hotpress::dem
             P.sx[k] = P.sy[k] = P.sz[k] = P.cx[k] = P.cy[k] = P.cz[k] = 0.0;
         bond_springs_set_ = false;
       }
-    pack_centres(true);
+    centres_.resize(particles_.size()), velocities_.resize(particles_.size());
     const auto bonds   = flowing ? (fading ? bond_lanes<true, true> : bond_lanes<true, false>)
                                  : (fading ? bond_lanes<false, true> : bond_lanes<false, false>);
     // each thread its share of the list, the same for both loops
     // (and the walls' contacts, in the same region)
     for_each_thread(threads_, [&](const int t, const int T) {
+      pack_centres(true, t, T);
       compute_wall_kernel_shares(dt, t, T);
       if (threads_ > 1)
         zero_particle_sums(t, T);
+#pragma omp barrier
       const auto [begin, end] = thread_share(n_pairs, t, T);
       bonds(A, C, centres_.data(), velocities_.data(), begin, end);
       if (fading)
