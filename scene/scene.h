@@ -56,6 +56,7 @@ namespace hotpress::scene
     std::string   title;
     RunMode       mode    = RunMode::dem;
     int           threads = 0;
+    int           threads_from_particles = 3000; ///< threads = 0: one thread below this many particles
     std::uint64_t seed    = 1;
     double        stop_time = 0.0; ///< [s]; 0: the whole process
     /// The run stops with a diagnostic when the relative density passes this

@@ -236,6 +236,7 @@ namespace hotpress::scene
     scene.powder.material.reference_temperature = scene.process.schedule.room_temperature;
     // the DEM force loop runs on the run's threads
     scene.dem.dem.integration.threads = scene.run.threads;
+    scene.dem.dem.integration.threads_from_particles = scene.run.threads_from_particles;
     // the die bore and the punch faces are the particles' wall contact partners
     scene.dem.dem.die_wall = scene.die.die_wall;
     scene.dem.dem.punch    = scene.die.punch;

@@ -77,16 +77,23 @@ namespace hotpress::scene
     prm.declare_entry("title", "", Anything(), "What the scene simulates (one line, for summaries and plots).");
     P::declare_choice(prm, "mode", "dem", run_modes(), "Which modules run:");
     prm.declare_entry("threads", "0", Integer(0, 256),
-                      "Threads of the DEM force loop; 0: all cores. Results are bitwise the same for any number.");
+                      "Threads of the DEM force loop; 0: automatic (one thread below 'threads from particles', "
+                      "all cores from it on). Results are bitwise the same for any number.");
+    prm.declare_entry("threads from particles", "3000", Integer(1, 100000000),
+                      "With threads = 0, the specimen size [particles] from which the force loop runs on all "
+                      "cores: a smaller specimen's step is too short for the threads' barriers to pay (measured, "
+                      "two threads against one, cold / bonded: 1 751 particles 0.95 / 1.0, 5 000 particles "
+                      "1.30 / 1.32, 17 510 particles 1.74 / 1.58; docs/model.md 6.6).");
     prm.declare_entry("seed", "1", Integer(0), "Seed of every random choice (specimen generation).");
     prm.declare_entry("stop time [min]", "0", P::non_negative(1e6, "min"),
                       "Stop the run at this simulated time (0: run the whole process). For short trials and tests.");
     prm.declare_entry("maximum relative density", "1.25", P::positive(1.25, ""),
-                      "The run stops with a diagnostic (exit code 2) when the relative density passes this value. "
-                      "The density is measured on the particles' envelope and counts the overlaps that sintering "
-                      "produces (docs/model.md \"Measurements\"), so late in holding it can pass 1 (process I "
-                      "ends near 1.06); 1.25 is the limit of what the sintering model describes. 1 stops a run "
-                      "where a real compact would be dense.");
+                      "The run stops with a diagnostic (exit code 2) when the larger of the two relative densities "
+                      "(the wall-free core's, with each overlap lens counted once, and the envelope's) passes this "
+                      "value (docs/model.md 8.6). With mass conservation neither reaches 1 (process I: core 0.969, "
+                      "envelope at most 0.85); without it (Sintering/mass conservation = false, the reference's "
+                      "model) the envelope density counts sintering overlaps twice and can pass 1. 1.25 is the limit "
+                      "of what the sintering model describes; 1 stops a run where a real compact would be dense.");
     prm.leave_subsection();
   }
 
@@ -96,6 +103,7 @@ namespace hotpress::scene
     title   = s.text("title");
     mode    = run_modes().parse(s.text("mode"));
     threads = int(s.integer("threads"));
+    threads_from_particles = int(s.integer("threads from particles"));
     seed    = std::uint64_t(s.integer("seed"));
     stop_time = units::minutes(s.number("stop time [min]"));
     max_relative_density = s.number("maximum relative density");

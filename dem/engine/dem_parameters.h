@@ -125,7 +125,11 @@ namespace hotpress::dem
     /// decay as exp(-t/tau); tau = 0 turns it off (the default for process
     /// runs; the specimen generator uses it to bring rattlers to rest) [s].
     double   background_damping_time = 0.0;
-    int      threads              = 0;      ///< 0: all cores
+    int      threads              = 0;      ///< 0: automatic (threads_from_particles)
+    /// With threads = 0: one thread below this many particles, all cores
+    /// from it on (a small specimen's step is too short for the threads'
+    /// barriers to pay; docs/model.md section 6.6).
+    int      threads_from_particles = 3000;
   };
 
   struct DemParameters

@@ -132,8 +132,10 @@ namespace hotpress::dem
     else
       walls_.present = {{false, false, false}};
 
-    threads_ = parameters_.integration.threads > 0 ? parameters_.integration.threads
-                                                   : omp_get_max_threads();
+    const int automatic = particles_.size() < std::size_t(std::max(parameters_.integration.threads_from_particles, 0))
+                            ? 1
+                            : omp_get_max_threads();
+    threads_ = parameters_.integration.threads > 0 ? parameters_.integration.threads : automatic;
     if (parameters_.sintering.enabled)
       maxwell_ = std::make_unique<MaxwellSintering>(MaxwellSinteringParameters{
         material_.surface_energy, material_.dihedral_angle, material_.bond_strength,

@@ -10,6 +10,7 @@
 #include "dem_test_utils.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <memory>
 
 #include <cmath>
@@ -253,6 +254,24 @@ TEST(DemSystem, ObliqueWallImpactGainsNoEnergy)
         EXPECT_LE(E1, E0 * (1 + 1e-3)) << "mu = " << mu << ", xi = " << xi;
         EXPECT_GT(P.vz[0], 0.0);
       }
+}
+
+TEST(DemSystem, TheAutomaticThreadCountIsOneBelowTheParticleThreshold)
+{
+  // threads = 0: one thread for a specimen below 'threads from particles',
+  // all cores from it on; an explicit count is kept
+  const Specimen spec = make_specimen(random_cloud(50, 3, 16e-6, 20e-6));
+  auto           threads = [&](const int requested, const int from) {
+    DemParameters p;
+    p.integration.threads                = requested;
+    p.integration.threads_from_particles = from;
+    return DemSystem(spec, material::PowderMaterial{}, p).threads();
+  };
+  EXPECT_EQ(threads(0, 51), 1);
+  EXPECT_EQ(threads(0, 50), omp_get_max_threads());
+  EXPECT_EQ(threads(0, 1), omp_get_max_threads());
+  EXPECT_EQ(threads(2, 1000), 2);
+  EXPECT_EQ(threads(1, 1), 1);
 }
 
 TEST(DemSystem, ResultsDoNotDependOnTheThreadCount)
