@@ -455,4 +455,12 @@ namespace hotpress::dem
     const double d = std::sqrt(max_disp2_) + shift;
     max_disp2_     = d * d;
   }
+  bool engine_contracts_fma()
+  {
+#ifdef __FMA__
+    return true;
+#else
+    return false;
+#endif
+  }
 } // namespace hotpress::dem

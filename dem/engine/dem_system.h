@@ -405,4 +405,9 @@ namespace hotpress::dem
     std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
     std::vector<std::uint8_t> exhausted_, regrown_; ///< (regrown_: the growth changed in this sweep)
   };
+
+  /// Whether the engine was compiled with fused multiply-adds, which the
+  /// general loops contract and the contact kernels do not (their results
+  /// then differ in the last bits; without FMA they are the same bits).
+  bool engine_contracts_fma();
 } // namespace hotpress::dem

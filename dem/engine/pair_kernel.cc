@@ -379,7 +379,9 @@ namespace hotpress::dem
       const KernelArrays   A = arrays;
       const TouchingInputs I = in;
       std::size_t          k = begin, n = 0;
-#ifdef HOTPRESS_PACKED_LANES
+#ifndef HOTPRESS_PACKED_LANES
+      (void)c; // (the packed records serve the vector path)
+#else
       // Eight pairs at a time, each particle's centre and radius one 32-byte
       // load (instead of four gathers, most of this pass's time), turned
       // into vectors of x, y, z, r by a transpose; the arithmetic is the

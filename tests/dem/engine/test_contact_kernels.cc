@@ -85,7 +85,8 @@ TEST(DemSystem, WallKernelFollowsTheScalarWallLoopAndIgnoresTheThreadCount)
               touching, worst / scale);
   ASSERT_GT(touching, 20u) << "the packing touches the walls";
   EXPECT_LT(worst, 1e-12 * scale) << "rounding only";
-  EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
+  if (engine_contracts_fma()) // (without FMA both paths round alike: the same bits)
+    EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
 }
 
 // The cold state's contact kernel (pair_kernel.cc: every contact, the
@@ -135,7 +136,8 @@ TEST(DemSystem, ColdKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
   ASSERT_GT(springs, 100u) << "the friction springs are loaded";
   ASSERT_LT(touching, a.size()) << "some listed contacts are apart";
   EXPECT_LT(worst, 1e-12 * scale) << "rounding only";
-  EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
+  if (engine_contracts_fma()) // (without FMA both paths round alike: the same bits)
+    EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
 }
 
 // The bonds' kernel (pair_kernel.cc) against the general loop: the same
