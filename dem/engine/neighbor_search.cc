@@ -22,6 +22,26 @@ namespace hotpress::dem
       return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
     }
 
+    /// The keys of the listed pairs that @p keep selects, sorted (the list's order).
+    template <class Keep>
+    std::vector<std::uint64_t> listed_keys(const PairContacts &P, const Keep &keep)
+    {
+      std::vector<std::uint64_t> keys;
+      for (std::size_t k = 0; k < P.size(); ++k)
+        if (keep(k))
+          keys.push_back(pair_key(P.i[k], P.j[k]));
+      return keys;
+    }
+
+    /// @p keys with the sorted, duplicate-free @p more merged in (sorted, each once).
+    void merge_keys(std::vector<std::uint64_t> &keys, const std::vector<std::uint64_t> &more)
+    {
+      std::vector<std::uint64_t> all;
+      all.reserve(keys.size() + more.size());
+      std::set_union(keys.begin(), keys.end(), more.begin(), more.end(), std::back_inserter(all));
+      keys.swap(all);
+    }
+
     /// The cell grid of a search: cells of edge h, each particle's cell
     /// coordinates, the particles of each cell (CSR).
     struct CellGrid
@@ -182,17 +202,7 @@ namespace hotpress::dem
     // its law lets its particles flow apart, until the law breaks it. (Dropped
     // by the search beyond the skin, it would break when a rebuild happens to
     // come, and the results would depend on the skin and on the rebuilds.)
-    {
-      std::vector<std::uint64_t> bonds;
-      for (std::size_t k = 0; k < pairs_.size(); ++k)
-        if (pairs_.flags[k] & PairContacts::bonded)
-          bonds.push_back(pair_key(pairs_.i[k], pairs_.j[k]));
-      std::vector<std::uint64_t> all;
-      all.reserve(keys.size() + bonds.size());
-      std::set_union(keys.begin(), keys.end(), bonds.begin(), bonds.end(), std::back_inserter(all));
-      if (all.size() != keys.size())
-        keys.swap(all);
-    }
+    merge_keys(keys, listed_keys(pairs_, [&](const std::size_t k) { return pairs_.flags[k] & PairContacts::bonded; }));
     install_pairs(keys);
 
     // --- wall candidates: particles within the skin of each wall ---
@@ -251,15 +261,12 @@ namespace hotpress::dem
             added.push_back(pair_key(f, std::uint32_t(q)));
         }
     std::sort(added.begin(), added.end());
-    std::vector<std::uint64_t> keys(pairs_.size());
-    for (std::size_t k = 0; k < pairs_.size(); ++k)
-      keys[k] = pair_key(pairs_.i[k], pairs_.j[k]);
-    std::vector<std::uint64_t> all;
-    all.reserve(keys.size() + added.size());
-    std::set_union(keys.begin(), keys.end(), added.begin(), added.end(), std::back_inserter(all));
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    if (all.size() != keys.size())
-      install_pairs(all);
+    added.erase(std::unique(added.begin(), added.end()), added.end()); // (a pair of two fast particles: twice)
+    std::vector<std::uint64_t> keys = listed_keys(pairs_, [](std::size_t) { return true; });
+    const std::size_t          listed = keys.size();
+    merge_keys(keys, added);
+    if (keys.size() != listed)
+      install_pairs(keys);
     for (unsigned w = 0; w < n_walls; ++w)
       {
         if (!walls_.present[w])
