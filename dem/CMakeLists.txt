@@ -38,7 +38,9 @@ set_source_files_properties(engine/walls.cc PROPERTIES COMPILE_OPTIONS -ffp-cont
 # its vector body and scalar remainder round alike (results independent of
 # the thread count; engine/pair_kernel.cc). The compiler's report of the
 # loops it vectorised goes to pair_kernel.vec.txt in the build directory.
+# (-Wno-maybe-uninitialized: GCC 12's own AVX-512 intrinsics warn about the
+# undefined vector they start from, __Y in avx512fintrin.h, GCC bug 105593.)
 set_source_files_properties(engine/pair_kernel.cc PROPERTIES COMPILE_OPTIONS
-  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/pair_kernel.vec.txt")
+  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-Wno-maybe-uninitialized;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/pair_kernel.vec.txt")
 set_source_files_properties(engine/wall_kernel.cc PROPERTIES COMPILE_OPTIONS
   "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/wall_kernel.vec.txt")

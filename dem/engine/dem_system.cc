@@ -296,9 +296,9 @@ namespace hotpress::dem
     // The bounds fail. Where a few particles moved far and the rest little
     // (a loose particle rattling in its pore, in a packing at rest), those
     // few are re-anchored and their new neighbours listed. The few are those
-    // with u >= theta/2, theta the largest u that keeps both bounds: the
-    // others stay below theta/2, the re-anchored start again from u = 0, so
-    // the next such update comes after a motion of at least theta/2, not at
+    // with u >= 3 theta/4, theta the largest u that keeps both bounds: the
+    // others stay below 3 theta/4, the re-anchored start again from u = 0, so
+    // the next such update comes after a motion of at least theta/4, not at
     // the next particle that creeps past theta. Beyond 8 of them (each costs
     // a search over all particles and the list is merged anew) the lists are
     // rebuilt.
@@ -307,7 +307,7 @@ namespace hotpress::dem
     constexpr std::size_t most = 8;
     if (theta > 0.0)
       {
-        const double               low2 = 0.5625 * theta * theta;
+        const double               low2 = 0.5625 * theta * theta; // (3 theta/4)^2
         std::vector<std::uint32_t> fast;
         for (std::size_t p = 0; p < P.size() && fast.size() <= most; ++p)
           if (!(u2(p) < low2))

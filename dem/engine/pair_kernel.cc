@@ -163,6 +163,21 @@ namespace hotpress::dem
       return {_mm512_shuffle_f64x2(t0, t2, 0x88), _mm512_shuffle_f64x2(t1, t3, 0x88),
               _mm512_shuffle_f64x2(t0, t2, 0xDD), _mm512_shuffle_f64x2(t1, t3, 0xDD)};
     }
+    /// Eight pairs' separation j - i, centre distance d and radii sum, with
+    /// lane_kinematics' operations in its order (the same bits).
+    struct Separation8
+    {
+      __m512d dx, dy, dz, d, r_sum;
+    };
+    HOTPRESS_LANE Separation8 separation8(const Centres8 &i, const Centres8 &j)
+    {
+      Separation8 s;
+      s.dx = _mm512_sub_pd(j.x, i.x), s.dy = _mm512_sub_pd(j.y, i.y), s.dz = _mm512_sub_pd(j.z, i.z);
+      s.d  = _mm512_sqrt_pd(_mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(s.dx, s.dx), _mm512_mul_pd(s.dy, s.dy)),
+                                          _mm512_mul_pd(s.dz, s.dz)));
+      s.r_sum = _mm512_add_pd(i.r, j.r);
+      return s;
+    }
 #endif
 
     /// A block of the bonds' kernel: its contacts' geometry, by place in the
@@ -195,16 +210,14 @@ namespace hotpress::dem
             const std::size_t b  = k - begin;
             const Centres8    ci = centres8(centres, A.i + k), cj = centres8(centres, A.j + k);
             const Centres8    vi = centres8(velocities, A.i + k), vj = centres8(velocities, A.j + k);
-            const __m512d dx = _mm512_sub_pd(cj.x, ci.x), dy = _mm512_sub_pd(cj.y, ci.y), dz = _mm512_sub_pd(cj.z, ci.z);
-            const __m512d r_sum = _mm512_add_pd(ci.r, cj.r);
-            const __m512d d     = _mm512_sqrt_pd(_mm512_add_pd(
-              _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz)));
-            const __m512d inv_d = _mm512_div_pd(_mm512_set1_pd(1.0), d);
-            const __m512d nx = _mm512_mul_pd(dx, inv_d), ny = _mm512_mul_pd(dy, inv_d), nz = _mm512_mul_pd(dz, inv_d);
+            const Separation8 sep   = separation8(ci, cj);
+            const __m512d     inv_d = _mm512_div_pd(_mm512_set1_pd(1.0), sep.d);
+            const __m512d     nx = _mm512_mul_pd(sep.dx, inv_d), ny = _mm512_mul_pd(sep.dy, inv_d);
+            const __m512d     nz = _mm512_mul_pd(sep.dz, inv_d);
             const __m512d vrx = _mm512_sub_pd(vi.x, vj.x), vry = _mm512_sub_pd(vi.y, vj.y), vrz = _mm512_sub_pd(vi.z, vj.z);
             const __m512d vn  = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vrx, nx), _mm512_mul_pd(vry, ny)),
                                               _mm512_mul_pd(vrz, nz));
-            _mm512_storeu_pd(g.delta + b, _mm512_sub_pd(r_sum, d)), _mm512_storeu_pd(g.vn + b, vn);
+            _mm512_storeu_pd(g.delta + b, _mm512_sub_pd(sep.r_sum, sep.d)), _mm512_storeu_pd(g.vn + b, vn);
             _mm512_storeu_pd(g.nx + b, nx), _mm512_storeu_pd(g.ny + b, ny), _mm512_storeu_pd(g.nz + b, nz);
             _mm512_storeu_pd(g.r_small + b, _mm512_min_pd(cj.r, ci.r)); // std::min(r_i, r_j): r_j < r_i ? r_j : r_i
           }
@@ -393,10 +406,8 @@ namespace hotpress::dem
       for (; k + 8 <= end; k += 8)
         {
           const Centres8 a = centres8(c, A.i + k), b = centres8(c, A.j + k);
-          const __m512d  dx = _mm512_sub_pd(b.x, a.x), dy = _mm512_sub_pd(b.y, a.y), dz = _mm512_sub_pd(b.z, a.z);
-          const __m512d  d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
-                                            _mm512_mul_pd(dz, dz));
-          const __m512d  gap = _mm512_sub_pd(_mm512_add_pd(a.r, b.r), _mm512_sqrt_pd(d2));
+          const Separation8 sep = separation8(a, b);
+          const __m512d  gap = _mm512_sub_pd(sep.r_sum, sep.d);
           const __mmask8 on  = _mm512_cmp_pd_mask(gap, zero, _CMP_GT_OQ);
           const auto     keep = [&](double *to, const __m512d v) {
             _mm512_storeu_pd(to + n, _mm512_maskz_compress_pd(on, v));
@@ -458,7 +469,8 @@ namespace hotpress::dem
     /// The cold state, second pass: the Kelvin-Voigt law (kelvin_voigt.h:
     /// Hertz spring, damping, no tension, the Coulomb spring of
     /// coulomb_friction.h in its branch-free form) of the touching contacts
-    /// touching[0, n), eight at a time, their state gathered by contact.
+    /// touching[0, n), eight at a time, their inputs from apart_lanes'
+    /// compacted copy (the velocities gathered by particle).
     void touching_lanes(const KernelArrays &arrays, const KernelConstants &C, const TouchingInputs &in,
                         const std::size_t n, const TouchingResults &results)
     {
@@ -594,7 +606,7 @@ namespace hotpress::dem
     // each thread its share of the list, the same for both loops
     // (and the walls' contacts, in the same region)
     for_each_thread(threads_, [&](const int t, const int T) {
-      pack_centres(true, t, T);
+      pack_centres(!fading, t, T); // (the fading bonds' geometry takes the scalar path)
       compute_wall_kernel_shares(dt, t, T);
       if (threads_ > 1)
         zero_particle_sums(t, T);
