@@ -193,6 +193,9 @@ namespace hotpress::scene
     prm.declare_entry("minimum free surface", "0.01", P::in_range(0, 0.5, ""),
                       "With mass conservation: a particle with less free surface than this fraction of its\n"
                       "sphere has no room for more matter; its bonds stop sintering.");
+    prm.declare_entry("triple overlaps", "false", Bool(),
+                      "With mass conservation: the balance adds back the volume three spheres share, which the\n"
+                      "lenses of the three pairs subtract twice (docs/model.md section 4.8); false: lenses only.");
     prm.declare_entry("maximum radius growth", "1.25", P::in_range(1, 2, ""),
                       "With mass conservation: a particle whose radius grew by this factor has given its matter\n"
                       "to its necks (a small particle absorbed between large ones); its bonds stop sintering.");
@@ -288,6 +291,7 @@ namespace hotpress::scene
     dem.sintering.tangential_viscosity_fraction = ps.number("tangential viscosity fraction");
     dem.sintering.mass_conservation    = ps.flag("mass conservation");
     dem.sintering.minimum_free_surface = ps.number("minimum free surface");
+    dem.sintering.triple_overlaps      = ps.flag("triple overlaps");
     dem.sintering.maximum_radius_growth   = ps.number("maximum radius growth");
     dem.sintering.maximum_growth_per_step = ps.number("maximum growth per step");
     dem.sintering.mass_conservation_interval = unsigned(ps.integer("mass conservation interval"));

@@ -1,7 +1,10 @@
 #include "dem/engine/core_region.h"
 
+#include "dem/contact/gauss_legendre.h"
 #include "dem/contact/lens_geometry.h"
+#include "dem/contact/triple_overlap.h"
 #include "dem/engine/dem_system.h"
+#include "dem/engine/triangles.h"
 
 #include <algorithm>
 #include <array>
@@ -12,86 +15,41 @@ namespace hotpress::dem
 {
   namespace
   {
-    /// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
-    template <int N>
-    struct GaussLegendre
-    {
-      std::array<double, N> x{}, w{};
-      GaussLegendre()
-      {
-        for (int k = 0; k < N; ++k)
-          {
-            double t = std::cos(M_PI * (k + 0.75) / (N + 0.5));
-            double dp = 0.0;
-            for (int it = 0; it < 100; ++it)
-              {
-                double p0 = 1.0, p1 = t;
-                for (int n = 2; n <= N; ++n)
-                  {
-                    const double p2 = ((2 * n - 1) * t * p1 - (n - 1) * p0) / n;
-                    p0 = p1, p1 = p2;
-                  }
-                dp = N * (t * p1 - p0) / (t * t - 1.0);
-                const double dt = p1 / dp;
-                t -= dt;
-                if (std::fabs(dt) < 1e-16)
-                  break;
-              }
-            x[k] = t;
-            w[k] = 2.0 / ((1.0 - t * t) * dp * dp);
-          }
-      }
-    };
+    const GaussLegendre<8> &gl8() { return gauss_legendre<8>(); }
+    const GaussLegendre<4> &gl4() { return gauss_legendre<4>(); }
 
-    const GaussLegendre<12> &gl12()
-    {
-      static const GaussLegendre<12> g;
-      return g;
-    }
-    const GaussLegendre<8> &gl8()
-    {
-      static const GaussLegendre<8> g;
-      return g;
-    }
-    const GaussLegendre<4> &gl4()
-    {
-      static const GaussLegendre<4> g;
-      return g;
-    }
-
-    /// Integral over [a, b] of f by 12-point Gauss-Legendre after the
-    /// substitution t = a + (b - a)(1 - cos th)/2, th in [0, pi], which turns
-    /// the |t - t*|^{3/2} behaviour at a tangency end into th^4 (smooth).
+    /// Integral over [a, b] of f by 12-point Gauss-Legendre after a cosine
+    /// substitution (gauss_legendre.h).
     template <class F>
     double integrate12(const double a, const double b, const F &f)
     {
-      // the nodes' angles, their cosines and sines, once (the values computed in place before)
-      struct Nodes
-      {
-        std::array<double, 12> w{}, c{}, s{};
-        Nodes()
-        {
-          const auto &g = gl12();
-          for (int k = 0; k < 12; ++k)
-            {
-              const double th = 0.5 * M_PI * (1.0 + g.x[k]);
-              w[k] = g.w[k], c[k] = std::cos(th), s[k] = std::sin(th);
-            }
-        }
-      };
-      static const Nodes q;
-      double             s = 0.0;
-      for (int k = 0; k < 12; ++k)
-        {
-          const double t = a + 0.5 * (b - a) * (1.0 - q.c[k]);
-          s += q.w[k] * f(t) * q.s[k];
-        }
-      return s * 0.25 * M_PI * (b - a);
+      return integrate_cosine<12>(a, b, f);
     }
 
     bool inside(const CoreRegion &c, const double x, const double y, const double z)
     {
       return (z >= c.z_min) & (z <= c.z_max) & (x * x + y * y <= c.radius * c.radius);
+    }
+
+    /// The radical centre of spheres p, a, b: the point of their centres'
+    /// plane with the same power |x - c|^2 - r^2 to all three; inside all
+    /// three where they share a volume (the point of the radical line, which
+    /// meets that volume, of least power).
+    void radical_centre(const ParticleStore &P, const std::uint32_t p, const std::uint32_t a,
+                        const std::uint32_t b, double out[3])
+    {
+      const double u[3] = {P.x[a] - P.x[p], P.y[a] - P.y[p], P.z[a] - P.z[p]};
+      const double w[3] = {P.x[b] - P.x[p], P.y[b] - P.y[p], P.z[b] - P.z[p]};
+      // 2 u.x = |u|^2 + r_p^2 - r_a^2, 2 w.x = |w|^2 + r_p^2 - r_b^2, x = s u + t w
+      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      const double uw = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+      const double ea = 0.5 * (uu + P.r[p] * P.r[p] - P.r[a] * P.r[a]);
+      const double eb = 0.5 * (ww + P.r[p] * P.r[p] - P.r[b] * P.r[b]);
+      const double det = uu * ww - uw * uw;
+      const double s = (ea * ww - eb * uw) / det, t = (eb * uu - ea * uw) / det;
+      out[0] = P.x[p] + s * u[0] + t * w[0];
+      out[1] = P.y[p] + s * u[1] + t * w[1];
+      out[2] = P.z[p] + s * u[2] + t * w[2];
     }
 
     /// Volume of the cap {|p - s| <= r, (p - s).e >= l} inside the core, by a
@@ -316,6 +274,38 @@ namespace hotpress::dem
           continue;
         ++out.lenses_counted;
         V -= lens_in_core(core, ci, P.r[i], cj, P.r[j]);
+      }
+    // third order, where the mass balance counts it (docs/model.md section
+    // 8.6): each triple overlap added back once, inside the core if its
+    // radical centre is
+    const DemParameters &par = system.parameters();
+    if (par.sintering.mass_conservation && par.sintering.triple_overlaps)
+      {
+        auto touching = [&](const std::size_t k) {
+          const std::uint32_t i = C.i[k], j = C.j[k];
+          const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
+          const double rs = P.r[i] + P.r[j];
+          return dx * dx + dy * dy + dz * dz < rs * rs;
+        };
+        Adjacency adjacency;
+        adjacency.build(P.size(), C.i, C.j, touching);
+        auto distance = [&](const std::uint32_t i, const std::uint32_t j) {
+          return std::sqrt((P.x[j] - P.x[i]) * (P.x[j] - P.x[i]) + (P.y[j] - P.y[i]) * (P.y[j] - P.y[i]) +
+                           (P.z[j] - P.z[i]) * (P.z[j] - P.z[i]));
+        };
+        for (std::uint32_t p = 0; p < P.size(); ++p)
+          adjacency.triangles_at(p, true, [&](const std::uint32_t a, const std::uint32_t b, std::uint32_t,
+                                              std::uint32_t, std::uint32_t) {
+            const Triple t{P.r[p], P.r[a], P.r[b], distance(p, a), distance(p, b), distance(a, b)};
+            const double T = t.shared_volume();
+            if (!(T > 0.0))
+              return;
+            ++out.triples_counted;
+            double c[3];
+            radical_centre(P, p, a, b, c);
+            if (inside(core, c[0], c[1], c[2]))
+              V += T;
+          });
       }
     out.solid_volume = V;
     out.fraction     = V / core.volume();

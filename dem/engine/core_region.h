@@ -12,6 +12,9 @@
 // Where three spheres overlap, the triple overlap is subtracted once too
 // often, so V_s is a lower bound of the union's volume (Bonferroni): rho_core
 // never exceeds the true solid fraction of the union, which cannot exceed 1.
+// With Sintering/triple overlaps (the mass balance to third order) each
+// triple overlap |B_i ∩ B_j ∩ B_k| of touching spheres is added back once,
+// whole where its radical centre lies in the core (docs/model.md section 8.6).
 //
 // How each term is computed (not by centres):
 //  * |B ∩ C|: spheres wholly inside or outside are classified exactly; for a
@@ -65,6 +68,7 @@ namespace hotpress::dem
     double      fraction       = 0.0; ///< V_s / |C| (NaN when the core is empty)
     std::size_t spheres_cut    = 0;   ///< spheres cut by the core's surface
     std::size_t lenses_counted = 0;   ///< overlap lenses subtracted (wholly or in part)
+    std::size_t triples_counted = 0;  ///< triple overlaps found (added where inside the core)
   };
 
   /// The core of @p system's die, @p margin [m] inside its walls (an empty

@@ -40,6 +40,9 @@ namespace hotpress::dem
     /// (no room left for the matter its necks move) ends the sintering of its
     /// bonds [-] (with mass conservation).
     double    minimum_free_surface = 0.01;
+    /// The balance counts the volume three spheres share (inclusion-exclusion
+    /// to third order, docs/model.md section 4.8); false: lenses only.
+    bool      triple_overlaps = false;
     /// A particle whose radius grew by this factor has given its matter to its
     /// necks (a small particle absorbed between large ones): its bonds stop
     /// sintering and it keeps its radius [-] (with mass conservation).

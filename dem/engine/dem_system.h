@@ -30,8 +30,9 @@
 #include "dem/engine/dem_parameters.h"
 #include "dem/engine/maxwell_store.h"
 #include "dem/engine/particles.h"
-#include "dem/specimen/specimen.h"
+#include "dem/engine/triangles.h"
 #include "dem/engine/walls.h"
+#include "dem/specimen/specimen.h"
 
 #include <cstdint>
 #include <memory>
@@ -327,6 +328,8 @@ namespace hotpress::dem
     /// Thread t of T zeroes the force and torque sums of its ranges' particles.
     void zero_particle_sums(int t, int T);
     void conserve_mass();
+    /// The triple overlaps of the bonds into the balance (mass_conservation.cc).
+    void add_triple_overlaps();
 
     ParticleStore  particles_;
     material::PowderMaterial material_;
@@ -402,7 +405,23 @@ namespace hotpress::dem
     /// (pair_kernel.cc; scratch, not state).
     bool                      bond_springs_set_ = true;
     // scratch of conserve_mass() (not state)
-    std::vector<double>       grown_, lens_volume_, lens_share_i_, lens_area_i_, lens_area_j_;
+    std::vector<double>       grown_, lens_volume_, lens_distance_, lens_share_i_, lens_area_i_, lens_area_j_;
+    Adjacency                 lens_adjacency_; ///< bonds with a lens, for their triangles
+    /// A triangle's shared volume and each particle's dT/dr (add_triple_overlaps)
+    struct TripleRecord
+    {
+      std::uint32_t p, a, b;
+      double        volume, area_p, area_a, area_b;
+    };
+    std::vector<std::vector<TripleRecord>> triple_records_; ///< per thread
+    /// A particle's balance in a sweep: its share of its lenses (less its
+    /// triples'), the derivative, its sphere's area and what the sweep does.
+    struct Balance
+    {
+      double lost = 0.0, dlost = 0.0, sphere_area = 0.0;
+      int    state = 0; ///< 0: no lens, no growth; 1: exhausted; 2: a Newton step
+    };
+    std::vector<Balance> balance_; ///< (with the triple overlaps: the balances before the Newton steps)
     std::vector<std::uint8_t> exhausted_, regrown_; ///< (regrown_: the growth changed in this sweep)
   };
 

@@ -33,6 +33,13 @@
 // run at 4 sweeps a step, and one sweep gives the same densities within 1e-4
 // (docs/model.md section 4.8).
 //
+// With Sintering/triple overlaps the balance is inclusion-exclusion to third
+// order: the volume T that three mutually bonded spheres share, which their
+// three lenses subtract twice, is added back, shared by mass (w_p = m_p /
+// (m_p + m_j + m_k)), and dT/dr_p (the area of sphere p inside both others)
+// enters f_p' (dem/contact/triple_overlap.h; docs/model.md section 4.8). The
+// exhaustion test keeps the lenses' free surface (an estimate from below).
+//
 // The growth is geometric: it adds to each bond's viscous overlap and its
 // largest overlap, so it makes neither an elastic force nor a neck (the
 // neck grows with the approach of the centres only), and the viscous
@@ -45,8 +52,10 @@
 // elastic about their viscous overlap).
 
 #include "dem/contact/lens_geometry.h"
+#include "dem/contact/triple_overlap.h"
 #include "dem/engine/dem_system.h"
 #include "dem/engine/thread_shares.h"
+#include "dem/engine/triangles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +65,58 @@ namespace hotpress::dem
   namespace
   {
     constexpr std::uint8_t lost_volume = PairContacts::bonded | PairContacts::broken;
+  }
+
+  // Third order (Sintering/triple overlaps): the volume T each triangle of
+  // bonds shares, subtracted twice by its three lenses, is added back to its
+  // particles' balances, shared by mass, and dT/dr_v to their derivatives.
+  // Each triangle once (at its particle of least index), and only where one
+  // of its particles takes a Newton step; computed in the threads' shares of
+  // particles, then added in the order of the particles (the same sums for
+  // any number of threads). The free surface that decided exhaustion is the
+  // lenses' (an estimate from below: with the surface's second-order
+  // correction, which counts a part free where three caps overlap on it, the
+  // radii ran away on process I; docs/model.md section 4.8).
+  void DemSystem::add_triple_overlaps()
+  {
+    const ParticleStore &P = particles_;
+    const PairContacts  &C = pairs_;
+    const std::size_t    n = P.size();
+    lens_adjacency_.build(n, C.i, C.j, [&](const std::size_t k) { return lens_volume_[k] > 0.0; });
+    triple_records_.resize(std::size_t(std::max(threads_, 1)));
+    for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, const int t) {
+      std::vector<TripleRecord> &out = triple_records_[std::size_t(t)];
+      out.clear();
+      for (std::size_t p = begin; p < end; ++p)
+        lens_adjacency_.triangles_at(std::uint32_t(p), true, [&](const std::uint32_t a, const std::uint32_t b,
+                                                                 const std::uint32_t ka, const std::uint32_t kb,
+                                                                 const std::uint32_t kab) {
+          if (balance_[p].state != 2 && balance_[a].state != 2 && balance_[b].state != 2)
+            return;
+          const double dpa = lens_distance_[ka], dpb = lens_distance_[kb], dab = lens_distance_[kab];
+          const Triple at_p{P.r[p], P.r[a], P.r[b], dpa, dpb, dab};
+          const Triple at_a{P.r[a], P.r[p], P.r[b], dpa, dab, dpb};
+          const Triple at_b{P.r[b], P.r[p], P.r[a], dpb, dab, dpa};
+          const bool   mp = at_p.caps_meet(), ma = at_a.caps_meet(), mb = at_b.caps_meet();
+          if (!mp && !ma && !mb)
+            return; // no shared volume (or a lens inside the third sphere: not met in a packing)
+          TripleRecord R{std::uint32_t(p), a, b, 0.0, 0.0, 0.0, 0.0};
+          R.volume = mp ? at_p.volume() : (ma ? at_a.volume() : at_b.volume());
+          R.area_p = mp ? at_p.area_p() : 0.0;
+          R.area_a = ma ? at_a.area_p() : 0.0;
+          R.area_b = mb ? at_b.area_p() : 0.0;
+          out.push_back(R);
+        });
+    });
+    for (const auto &records : triple_records_)
+      for (const TripleRecord &R : records)
+        {
+          const double mp = P.r0[R.p] * P.r0[R.p] * P.r0[R.p], ma = P.r0[R.a] * P.r0[R.a] * P.r0[R.a],
+                       mb = P.r0[R.b] * P.r0[R.b] * P.r0[R.b], total = mp + ma + mb;
+          balance_[R.p].lost -= mp / total * R.volume, balance_[R.p].dlost -= mp / total * R.area_p;
+          balance_[R.a].lost -= ma / total * R.volume, balance_[R.a].dlost -= ma / total * R.area_a;
+          balance_[R.b].lost -= mb / total * R.volume, balance_[R.b].dlost -= mb / total * R.area_b;
+        }
   }
 
   // Passes as in the force loop (dem_system.cc, step()): each contact's lens
@@ -76,7 +137,7 @@ namespace hotpress::dem
     grown_.resize(n);
     exhausted_.assign(n, 0);
     regrown_.assign(n, 0);
-    lens_volume_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
+    lens_volume_.resize(m), lens_distance_.resize(m), lens_share_i_.resize(m), lens_area_i_.resize(m), lens_area_j_.resize(m);
     // 1. each bond's lens at the distance of its viscous overlap, the mass
     //    share of particle i, the parts of the spheres' surfaces inside the other
     for_thread_shares(threads_, m, [&](const std::size_t begin, const std::size_t end, int) {
@@ -87,6 +148,7 @@ namespace hotpress::dem
           const double        dv = (C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0
                                      ? ri + rj - C.maxwell.delta_v[k] * s
                                      : 0.0;
+          lens_distance_[k] = dv;
           if (!(dv > 0.0))
             {
               lens_volume_[k] = lens_share_i_[k] = lens_area_i_[k] = lens_area_j_[k] = 0.0;
@@ -101,7 +163,55 @@ namespace hotpress::dem
         }
     });
     // 2. each particle's share of its lenses, its derivative and its surface
-    //    inside its neighbours, and one Newton step of its radius (Jacobi)
+    //    inside its neighbours (exhausted where too little is outside), and
+    //    one Newton step of its radius (Jacobi)
+    auto balance = [&](const std::size_t p) {
+      Balance B;
+      double  inside = 0.0;
+      for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
+        {
+          const std::uint32_t code = incidence_[e];
+          const std::uint32_t k    = code >> 1;
+          const double        w    = code & 1u ? 1.0 - lens_share_i_[k] : lens_share_i_[k];
+          const double        A    = code & 1u ? lens_area_j_[k] : lens_area_i_[k];
+          B.lost += w * lens_volume_[k], B.dlost += w * A, inside += A;
+        }
+      if (B.lost == 0.0 && P.growth[p] == 1.0)
+        return B;
+      const double r = P.r[p], sphere_area = 4.0 * M_PI * r * r;
+      B.state       = !(sphere_area - inside > phi_min * sphere_area) || P.growth[p] >= g_max ? 1 : 2;
+      B.sphere_area = sphere_area; // (one value for the test and the derivative: 4 pi r^2 not fused into either)
+      return B;
+    };
+    // (returns the radius change)
+    auto newton = [&](const std::size_t p, const Balance &B) {
+      const double r = P.r[p], r_mass = P.r0[p] * s;
+      const double f  = sphere_volume(r) - B.lost - sphere_volume(r_mass);
+      const double fp = B.sphere_area - B.dlost;
+      // no growth below the unsintered radius nor beyond g_max; at most
+      // maximum_growth_per_step in one time step
+      const double r_new = std::clamp(r - f / fp, std::max(r_mass, (1.0 - step_limit) * r),
+                                      std::min(r_mass * g_max, (1.0 + step_limit) * r));
+      if (r_new == r)
+        return false;
+      P.growth[p] = r_new / r_mass;
+      P.r[p]      = r_mass * P.growth[p];
+      grown_[p]   = P.r[p] - r;
+      // (the growth may change where the radius rounds to the same value:
+      // R* of its contacts follows the growth, as a rebuild computes it)
+      regrown_[p] = 1;
+      return true;
+    };
+    const bool triples = parameters_.sintering.triple_overlaps;
+    if (triples)
+      {
+        balance_.resize(n);
+        for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, int) {
+          for (std::size_t p = begin; p < end; ++p)
+            balance_[p] = balance(p);
+        });
+        add_triple_overlaps();
+      }
     // (each thread's flags and largest growth, then combined)
     struct Share
     {
@@ -109,45 +219,17 @@ namespace hotpress::dem
       double max_dr        = 0.0;
     };
     const Share all = reduce_thread_shares(threads_, n, Share{}, [&](const std::size_t begin, const std::size_t end) {
-      bool   any_exhausted = false, any = false;
-      double max_dr        = 0.0;
+      Share out;
       for (std::size_t p = begin; p < end; ++p)
-      {
-        double lost = 0.0, dlost = 0.0, inside = 0.0;
-        for (std::uint32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e)
-          {
-            const std::uint32_t code = incidence_[e];
-            const std::uint32_t k    = code >> 1;
-            const double        w    = code & 1u ? 1.0 - lens_share_i_[k] : lens_share_i_[k];
-            const double        A    = code & 1u ? lens_area_j_[k] : lens_area_i_[k];
-            lost += w * lens_volume_[k], dlost += w * A, inside += A;
-          }
-        grown_[p] = 0.0;
-        if (lost == 0.0 && P.growth[p] == 1.0)
-          continue;
-        const double r = P.r[p], r_mass = P.r0[p] * s, sphere_area = 4.0 * M_PI * r * r;
-        if (!(sphere_area - inside > phi_min * sphere_area) || P.growth[p] >= g_max)
-          {
-            exhausted_[p] = 1, any_exhausted = true;
-            continue;
-          }
-        const double f  = sphere_volume(r) - lost - sphere_volume(r_mass);
-        const double fp = sphere_area - dlost;
-        // no growth below the unsintered radius nor beyond g_max; at most
-        // maximum_growth_per_step in one time step
-        const double r_new = std::clamp(r - f / fp, std::max(r_mass, (1.0 - step_limit) * r),
-                                        std::min(r_mass * g_max, (1.0 + step_limit) * r));
-        if (r_new == r)
-          continue;
-        P.growth[p] = r_new / r_mass;
-        P.r[p]      = r_mass * P.growth[p];
-        grown_[p]   = P.r[p] - r;
-        // (the growth may change where the radius rounds to the same value:
-        // R* of its contacts follows the growth, as a rebuild computes it)
-        regrown_[p] = 1, any = true;
-        max_dr      = std::max(max_dr, std::fabs(grown_[p]));
-      }
-      return Share{any_exhausted, any, max_dr};
+        {
+          const Balance B = triples ? balance_[p] : balance(p);
+          grown_[p]       = 0.0;
+          if (B.state == 1)
+            exhausted_[p] = 1, out.any_exhausted = true;
+          else if (B.state == 2 && newton(p, B))
+            out.any = true, out.max_dr = std::max(out.max_dr, std::fabs(grown_[p]));
+        }
+      return out;
     }, [](const Share &a, const Share &b) {
       return Share{a.any_exhausted || b.any_exhausted, a.any || b.any, std::max(a.max_dr, b.max_dr)};
     });
@@ -191,12 +273,28 @@ namespace hotpress::dem
       V += sphere_volume(P.r[p]);
     if (C.maxwell.empty())
       return V;
+    std::vector<double> dv(C.size(), 0.0);
     for (std::size_t k = 0; k < C.size(); ++k)
       if ((C.flags[k] & lost_volume) && C.maxwell.delta_v[k] > 0.0)
         {
           const double ri = P.r[C.i[k]], rj = P.r[C.j[k]];
-          V -= lens(ri, rj, ri + rj - C.maxwell.delta_v[k] * radius_scale_).volume();
+          dv[k] = ri + rj - C.maxwell.delta_v[k] * radius_scale_;
+          V -= lens(ri, rj, dv[k]).volume();
         }
+    if (parameters_.sintering.triple_overlaps)
+      {
+        // each triple overlap of three bonds' lenses once (as conserve_mass counts it)
+        Adjacency adjacency;
+        adjacency.build(P.size(), C.i, C.j, [&](const std::size_t k) {
+          return dv[k] > 0.0 && lens(P.r[C.i[k]], P.r[C.j[k]], dv[k]).volume() > 0.0;
+        });
+        for (std::uint32_t p = 0; p < P.size(); ++p)
+          adjacency.triangles_at(p, true, [&](const std::uint32_t a, const std::uint32_t b, const std::uint32_t ka,
+                                              const std::uint32_t kb, const std::uint32_t kab) {
+            const Triple t{P.r[p], P.r[a], P.r[b], dv[ka], dv[kb], dv[kab]};
+            V += t.shared_volume();
+          });
+      }
     return V;
   }
 

@@ -43,7 +43,7 @@ TEST(TripleOverlap, CapIntersectionAreaAgainstClosedForms)
     << "the smaller inside the larger";
   EXPECT_NEAR(cap_intersection_area(-1.0, c, 0.2), 2.0 * M_PI * (1.0 - c), 1e-14) << "one cap the sphere";
   for (const double g : {0.2, 1.0, 2.5}) // two hemispheres: a lune of angle pi - g
-    EXPECT_NEAR(cap_intersection_area(0.0, 0.0, std::cos(g)), 2.0 * (M_PI - g), 1e-12) << g;
+    EXPECT_NEAR(cap_intersection_area(0.0, 0.0, std::cos(g)), 2.0 * (M_PI - g), 1e-7) << g; // (acos_approx: 2.2e-8 rad)
   // two equal caps just apart meet in a sliver; just inside each other, nearly the cap
   EXPECT_LT(cap_intersection_area(c, c, std::cos(1.2 - 1e-6)), 1e-6);
   EXPECT_NEAR(cap_intersection_area(c, c, std::cos(1e-6)), 2.0 * M_PI * (1.0 - c), 1e-5);
@@ -83,4 +83,16 @@ TEST(TripleOverlap, VolumeAgainstMonteCarlo)
       EXPECT_NEAR(t.volume(), mc, 4.0 * error) << t.r_p << " " << t.r_j << " " << t.r_k;
       EXPECT_GT(mc, 0.0);
     }
+}
+
+TEST(TripleOverlap, ApproximateArccosWithinItsBound)
+{
+  double worst = 0.0;
+  for (int k = 0; k <= 200000; ++k)
+    {
+      const double x = -1.0 + 1e-5 * k;
+      worst          = std::max(worst, std::fabs(acos_approx(x) - std::acos(x)));
+    }
+  EXPECT_LT(worst, 2.5e-8);
+  EXPECT_GT(worst, 1e-9) << "an approximation (if this fails, the bound in the header is stale)";
 }

@@ -2,6 +2,8 @@
 
 #include "dem/contact/lens_geometry.h"
 #include "dem/engine/core_region.h"
+#include "dem/engine/dem_system.h"
+#include "dem_test_utils.h"
 
 #include <gtest/gtest.h>
 
@@ -170,4 +172,42 @@ TEST(CoreRegion, LensesAgainstClosedForms)
     }
   EXPECT_LT(worst, 0.05);
   std::printf("lens cut across its axis: worst relative error %.2e of the lens volume\n", worst);
+}
+
+// Three spheres that share a volume, wholly inside the core: with the triple
+// overlaps (the balance's third order) the solid volume is their union, which
+// the lenses alone undercount by the shared volume (Monte Carlo reference).
+TEST(CoreRegion, TheVolumeThreeSpheresShareIsCountedOnceWithTheTripleOverlaps)
+{
+  using namespace hotpress::dem::testing;
+  const double r = 2e-6, side = 2.4e-6, z = 10e-6, rc = side / std::sqrt(3.0);
+  const std::vector<Ball> balls = {{rc, 0.0, z, r}, {-0.5 * rc, 0.5 * side, z, r}, {-0.5 * rc, -0.5 * side, z, r}};
+  auto solid = [&](const bool triples) {
+    DemParameters p                  = DemParameters{};
+    p.sintering.triple_overlaps      = triples;
+    DemSystem s(make_specimen(balls, 12e-6, 0.0, 20e-6), hotpress::material::PowderMaterial{}, p);
+    s.step(1e-15); // lists the contacts; moves nothing measurable
+    const CoreRegion core = core_region(s, 1e-6);
+    return core_solid_fraction(s, core);
+  };
+  // the union by Monte Carlo in the box about the three
+  std::mt19937_64                        g(3);
+  std::uniform_real_distribution<double> ux(-0.5 * rc - r, rc + r), uy(-0.5 * side - r, 0.5 * side + r),
+    uz(z - r, z + r);
+  const long n  = 4000000;
+  long       in = 0;
+  for (long k = 0; k < n; ++k)
+    {
+      const double x = ux(g), y = uy(g), t = uz(g);
+      bool         hit = false;
+      for (const Ball &b : balls)
+        hit = hit || (x - b.x) * (x - b.x) + (y - b.y) * (y - b.y) + (t - b.z) * (t - b.z) < r * r;
+      in += hit;
+    }
+  const double box   = (1.5 * rc + 2.0 * r) * (side + 2.0 * r) * 2.0 * r;
+  const double exact = box * double(in) / double(n), error = box * std::sqrt(double(in)) / double(n);
+  const CoreSolidFraction three = solid(true), two = solid(false);
+  EXPECT_EQ(three.triples_counted, 1u);
+  EXPECT_NEAR(three.solid_volume, exact, 4.0 * error);
+  EXPECT_LT(two.solid_volume, exact - 20.0 * error) << "the lenses alone subtract the shared volume twice";
 }

@@ -495,6 +495,43 @@ TEST(DemSystem, TimeStepFloorAppliesToALooseCloudNotToAPacking)
   EXPECT_EQ(step_of(lattice, 5.0), floored) << "coordination 4 < 5: the floor applies";
 }
 
+// Mass conservation with the triple overlaps (docs/model.md section 4.8): in a
+// packing pressed until three spheres share volume, the balance to third
+// order keeps the solid volume counted to third order, and it is not the
+// balance of the lenses alone (whose particles grow more: the lenses
+// subtract the shared volume twice).
+TEST(DemSystem, MassConservationCountsTheVolumeThreeSpheresShareOnce)
+{
+  const std::vector<Ball> balls = random_cloud(120, 11, 14e-6, 16e-6);
+  const material::PowderMaterial m;
+  auto run = [&](const bool triples) {
+    DemParameters p                        = DemParameters{};
+    p.integration.threads                  = 1;
+    p.sintering.mass_conservation_interval = 1;
+    p.sintering.activation_interval        = 0.0;
+    p.sintering.maximum_growth_per_step    = 1e-2;
+    p.sintering.triple_overlaps            = triples;
+    DemSystem s(make_specimen(balls, 12e-6, 0.0, 14e-6), material::PowderMaterial{}, p);
+    for (int k = 0; k <= 6000; ++k)
+      {
+        s.set_temperature(k < 100 ? 300.0 : m.activation_temperature + 500.0);
+        s.walls().v_top = -4e-8;
+        s.step(0.05);
+      }
+    double growth = 0.0;
+    for (const double g : s.particles().growth)
+      growth += g - 1.0;
+    return std::make_tuple(s.solid_volume() / s.mass_volume(), growth / double(balls.size()));
+  };
+  const auto [ratio3, growth3] = run(true);
+  const auto [ratio2, growth2] = run(false);
+  std::printf("solid/mass volume %.3e / %.3e, mean growth %.4e / %.4e (third order / lenses)\n",
+              ratio3 - 1.0, ratio2 - 1.0, growth3, growth2);
+  EXPECT_NEAR(ratio3, 1.0, 1e-4) << "the solid volume to third order kept";
+  EXPECT_NEAR(ratio2, 1.0, 1e-4) << "the solid volume of the lenses kept";
+  EXPECT_GT(growth2 - growth3, 0.01 * growth2) << "the shared volume counted once: less growth";
+}
+
 // Mass conservation every 'interval' steps (docs/model.md section 4.8): the
 // radii change only at the sweeps, and a sweep every 10 steps follows the
 // balance of a sweep every step.
