@@ -296,15 +296,17 @@ namespace hotpress::dem
         for (std::uint32_t p = 0; p < P.size(); ++p)
           adjacency.triangles_at(p, true, [&](const std::uint32_t a, const std::uint32_t b, std::uint32_t,
                                               std::uint32_t, std::uint32_t) {
+            // (the radical centre first: most triples lie outside the core)
+            double c[3];
+            radical_centre(P, p, a, b, c);
+            if (!inside(core, c[0], c[1], c[2]))
+              return;
             const Triple t{P.r[p], P.r[a], P.r[b], distance(p, a), distance(p, b), distance(a, b)};
             const double T = t.shared_volume();
             if (!(T > 0.0))
               return;
             ++out.triples_counted;
-            double c[3];
-            radical_centre(P, p, a, b, c);
-            if (inside(core, c[0], c[1], c[2]))
-              V += T;
+            V += T;
           });
       }
     out.solid_volume = V;

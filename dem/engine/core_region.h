@@ -68,7 +68,7 @@ namespace hotpress::dem
     double      fraction       = 0.0; ///< V_s / |C| (NaN when the core is empty)
     std::size_t spheres_cut    = 0;   ///< spheres cut by the core's surface
     std::size_t lenses_counted = 0;   ///< overlap lenses subtracted (wholly or in part)
-    std::size_t triples_counted = 0;  ///< triple overlaps found (added where inside the core)
+    std::size_t triples_counted = 0;  ///< triple overlaps added (those whose radical centre is in the core)
   };
 
   /// The core of @p system's die, @p margin [m] inside its walls (an empty
