@@ -193,16 +193,17 @@ namespace hotpress::scene
     prm.declare_entry("minimum free surface", "0.01", P::in_range(0, 0.5, ""),
                       "With mass conservation: a particle with less free surface than this fraction of its\n"
                       "sphere has no room for more matter; its bonds stop sintering.");
-    prm.declare_entry("triple overlaps", "false", Bool(),
+    prm.declare_entry("triple overlaps", "true", Bool(),
                       "With mass conservation: the balance adds back the volume three spheres share, which the\n"
-                      "lenses of the three pairs subtract twice (docs/model.md section 4.8); false: lenses only.");
+                      "lenses of the three pairs subtract twice, and the core density counts it once\n"
+                      "(docs/model.md sections 4.8, 8.6); false: lenses only (the model before 2026-12-24).");
     prm.declare_entry("maximum radius growth", "1.25", P::in_range(1, 2, ""),
                       "With mass conservation: a particle whose radius grew by this factor has given its matter\n"
                       "to its necks (a small particle absorbed between large ones); its bonds stop sintering.");
     prm.declare_entry("maximum growth per step", "1e-5", P::in_range(1e-9, 1e-2, ""),
                       "With mass conservation: the largest relative radius change in one time step; a residual\n"
                       "left by it is made up in later steps (history.csv: solid_volume_error).");
-    prm.declare_entry("mass conservation interval", "10", Integer(1, 1000),
+    prm.declare_entry("mass conservation interval", "30", Integer(1, 1000),
                       "With mass conservation: time steps between two sweeps of the radius balance; each sweep\n"
                       "adds the growth of the steps since the last (docs/model.md section 4.8).");
     P::declare_choice(prm, "neck limit", "smaller particle", neck_limit_choices(), "The bound a_max on a neck:");

@@ -34,15 +34,17 @@ namespace hotpress::dem
     /// Steps between two sweeps of the mass conservation: each sweep adds the
     /// growth of the steps since the last one (its per-step bound scaled
     /// with it); the radii change on the flow's time scale, minutes, not
-    /// the step's (docs/model.md section 4.8) [-].
-    unsigned  mass_conservation_interval = 10;
+    /// the step's (docs/model.md section 4.8; 30 since the triple overlaps,
+    /// whose cost grows with the sweeps) [-].
+    unsigned  mass_conservation_interval = 30;
     /// A particle whose free surface falls below this fraction of its sphere
     /// (no room left for the matter its necks move) ends the sintering of its
     /// bonds [-] (with mass conservation).
     double    minimum_free_surface = 0.01;
     /// The balance counts the volume three spheres share (inclusion-exclusion
-    /// to third order, docs/model.md section 4.8); false: lenses only.
-    bool      triple_overlaps = false;
+    /// to third order, docs/model.md section 4.8), and the core density with
+    /// it; false: lenses only.
+    bool      triple_overlaps = true;
     /// A particle whose radius grew by this factor has given its matter to its
     /// necks (a small particle absorbed between large ones): its bonds stop
     /// sintering and it keeps its radius [-] (with mass conservation).

@@ -258,7 +258,7 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
   // that the spheres less their lenses keep the volume of their mass. A short
   // process to 1150 degC (up to rho ~ 0.84, before the pores close) with the
   // per-step growth limiter idle: the solid volume is kept to the lag of the
-  // Newton sweep, one every 'mass conservation interval' steps (default 10),
+  // Newton sweep, one every 'mass conservation interval' steps (default 30),
   // while the bonds sinter; with a sweep every step, to the lag of one step
   const std::vector<std::string> process = {
     "Process/heating rate [degC/min]=200", "Process/holding time [min]=4",
@@ -285,8 +285,9 @@ TEST(Process, ShortProcessConservesTheSolidVolumeAndNeverPassesFullDensity)
   EXPECT_GT(g_max, 3e-3) << "the bonded particles grew";
   // a Newton sweep lags by a part of the lens growth since the last one
   // (docs/model.md section 4.8), against -1e-2 lost without mass conservation
-  // the default interval lags by up to ten steps' growth: measured 4.2e-5
-  EXPECT_LT(worst, 1e-4) << "the solid volume is conserved while sintering (a sweep every 10 steps)";
+  // the default interval lags by up to thirty steps' growth: measured 1.7e-4
+  // (4.2e-5 with a sweep every 10 steps)
+  EXPECT_LT(worst, 3e-4) << "the solid volume is conserved while sintering (a sweep every 30 steps)";
   std::vector<std::string> every_step = with_mc;
   every_step.push_back("Sintering/mass conservation interval=1");
   const History h1     = run_case("short_process_mass_every_step", every_step);
