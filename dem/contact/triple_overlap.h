@@ -18,10 +18,11 @@
 //
 // for |a_j - a_k| < g < a_j + a_k; the smaller cap for g <= |a_j - a_k|, 0
 // for g >= a_j + a_k. The volume: T = integral over s in [0, r_p] of
-// s^2 A(s) ds, by 16-point Gauss-Legendre after a cosine substitution on the
-// s where the caps meet (found by bisection: the spheres about p that meet the
-// convex B_j ∩ B_k have radii in an interval). Measured error against Monte
-// Carlo and closed forms in tests/dem/contact/test_triple_overlap.cc.
+// s^2 A(s) ds, by 8-point Gauss-Legendre after a cosine substitution on the
+// s where the caps meet, from the distance of p to the convex B_j ∩ B_k
+// (nearest(), closed form) to r_p. Error against 64 points and the library's
+// arccos: median 3.5e-7, at most 4.8e-4 of T over 8 034 random triples;
+// against Monte Carlo and closed forms in tests/dem/contact/test_triple_overlap.cc.
 
 #include "dem/contact/gauss_legendre.h"
 
@@ -72,11 +73,7 @@ namespace hotpress::dem
   /// Three spheres p, j, k by their radii and centre distances.
   struct Triple
   {
-#ifndef HOTPRESS_TRIPLE_POINTS
-    static constexpr int points = 8; ///< Gauss-Legendre points of the volume's integral
-#else
-    static constexpr int points = HOTPRESS_TRIPLE_POINTS;
-#endif
+    static constexpr int points = 8; ///< Gauss-Legendre points of the volume's integral (6: at most 1.3e-3 of T)
     double r_p, r_j, r_k, d_pj, d_pk, d_jk;
 
     /// cos of the angle at p between the axes to j and to k.
