@@ -100,13 +100,16 @@ namespace hotpress::dem
     }
     /// dT/dr_p: the area of sphere p's surface inside both others [m^2].
     double area_p() const { return r_p * r_p * unit_area(r_p); }
+    /// The same three spheres seen from j (that view's p is j) and from k.
+    Triple from_j() const { return Triple{r_j, r_p, r_k, d_pj, d_jk, d_pk}; }
+    Triple from_k() const { return Triple{r_k, r_p, r_j, d_pk, d_jk, d_pj}; }
     /// T, whichever sphere's surface meets the others' lens (the same value
     /// from each that does; 0 for three spheres that share no volume) [m^3].
     double shared_volume() const
     {
       if (caps_meet())
         return volume();
-      const Triple j{r_j, r_p, r_k, d_pj, d_jk, d_pk}, k{r_k, r_p, r_j, d_pk, d_jk, d_pj};
+      const Triple j = from_j(), k = from_k();
       return j.caps_meet() ? j.volume() : (k.caps_meet() ? k.volume() : 0.0);
     }
     /// The distance from centre p to the nearest point of B_j ∩ B_k (0 inside

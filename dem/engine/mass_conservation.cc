@@ -93,18 +93,17 @@ namespace hotpress::dem
                                                                  const std::uint32_t kab) {
           if (balance_[p].state != 2 && balance_[a].state != 2 && balance_[b].state != 2)
             return;
-          const double dpa = lens_distance_[ka], dpb = lens_distance_[kb], dab = lens_distance_[kab];
-          const Triple at_p{P.r[p], P.r[a], P.r[b], dpa, dpb, dab};
-          const Triple at_a{P.r[a], P.r[p], P.r[b], dpa, dab, dpb};
-          const Triple at_b{P.r[b], P.r[p], P.r[a], dpb, dab, dpa};
+          const Triple at_p{P.r[p], P.r[a], P.r[b], lens_distance_[ka], lens_distance_[kb], lens_distance_[kab]};
+          const Triple at_a = at_p.from_j(), at_b = at_p.from_k();
           const bool   mp = at_p.caps_meet(), ma = at_a.caps_meet(), mb = at_b.caps_meet();
           if (!mp && !ma && !mb)
             return; // no shared volume (or a lens inside the third sphere: not met in a packing)
           TripleRecord R{std::uint32_t(p), a, b, 0.0, 0.0, 0.0, 0.0};
           R.volume = mp ? at_p.volume() : (ma ? at_a.volume() : at_b.volume());
-          R.area_p = mp ? at_p.area_p() : 0.0;
-          R.area_a = ma ? at_a.area_p() : 0.0;
-          R.area_b = mb ? at_b.area_p() : 0.0;
+          // (dT/dr only where it enters a Newton step)
+          R.area_p = mp && balance_[p].state == 2 ? at_p.area_p() : 0.0;
+          R.area_a = ma && balance_[a].state == 2 ? at_a.area_p() : 0.0;
+          R.area_b = mb && balance_[b].state == 2 ? at_b.area_p() : 0.0;
           out.push_back(R);
         });
     });
