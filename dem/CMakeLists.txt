@@ -22,6 +22,7 @@ add_library(hotpress_dem
   engine/measurements.cc
   engine/core_region.cc
   engine/mass_conservation.cc
+  engine/triple_kernel.cc
   specimen/specimen.cc
   specimen/specimen_generator.cc
   specimen/size_distribution.cc
@@ -44,3 +45,5 @@ set_source_files_properties(engine/pair_kernel.cc PROPERTIES COMPILE_OPTIONS
   "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-Wno-maybe-uninitialized;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/pair_kernel.vec.txt")
 set_source_files_properties(engine/wall_kernel.cc PROPERTIES COMPILE_OPTIONS
   "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/wall_kernel.vec.txt")
+set_source_files_properties(engine/triple_kernel.cc PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/triple_kernel.vec.txt")

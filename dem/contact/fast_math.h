@@ -6,6 +6,7 @@
 // (dem/engine/pair_kernel.cc) runs them on whole vector registers.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -72,5 +73,38 @@ namespace hotpress::dem
     double             two_n;
     std::memcpy(&two_n, &e, sizeof two_n);
     return (1.0 - two_n) - two_n * em;
+  }
+
+  /// arcsin z for |z| <= 1/2: z + z^3 g(z^2), g the Chebyshev interpolant of
+  /// degree 11 on [0, 1/4] of (arcsin z - z)/z^3 (coefficients from its
+  /// Taylor series in 50-digit arithmetic; the next Chebyshev coefficient is
+  /// 2e-16 of g, below a rounding of arcsin).
+  HOTPRESS_LANE double arcsin_half(const double z)
+  {
+    const double u = z * z;
+    const double g =
+      ((((((((((0.028285381520428275 * u - 0.010908304349000406) * u + 0.016129764409156828) * u +
+              0.0077714397645414456) * u + 0.011882032645784928) * u + 0.013928781847841392) * u +
+           0.017355334434132383) * u + 0.022372043664706378) * u + 0.030381947490254527) * u +
+        0.04464285710146497) * u + 0.07500000000021978) * u + 0.16666666666666646;
+    return z + z * u * g;
+  }
+
+  /// arccos x on [-1, 1], within one rounding of pi (4.4e-16 rad, tested
+  /// against the library's): pi/2 - arcsin x for |x| <= 1/2, 2 arcsin
+  /// sqrt((1 - |x|)/2) beyond (reflected for x < 0), without branches: 11
+  /// against 15 ns a call for the library's on this machine, and it runs on
+  /// vector lanes (the triple kernel, dem/engine/triple_kernel.cc). The
+  /// triple overlaps' closed form (triple_faces, triple_overlap.h) subtracts
+  /// terms of the order of r^3 to leave a small volume: with an approximate
+  /// arccos (Abramowitz-Stegun 4.4.46, 2.2e-8 rad) its error reached
+  /// 8e-7 r^3.
+  HOTPRESS_LANE double arccos(const double x)
+  {
+    const double a   = std::fabs(x);
+    const bool   far = a > 0.5;
+    const double r   = arcsin_half(far ? std::sqrt(0.5 * (1.0 - a)) : a);
+    const double y   = far ? 2.0 * r : 0.5 * M_PI - r;
+    return x < 0.0 ? M_PI - y : y;
   }
 } // namespace hotpress::dem

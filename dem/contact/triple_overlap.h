@@ -24,6 +24,7 @@
 // arccos: median 3.5e-7, at most 4.8e-4 of T over 8 034 random triples;
 // against Monte Carlo and closed forms in tests/dem/contact/test_triple_overlap.cc.
 
+#include "dem/contact/fast_math.h"
 #include "dem/contact/gauss_legendre.h"
 
 #include <algorithm>
@@ -31,19 +32,6 @@
 
 namespace hotpress::dem
 {
-  /// arccos x by Abramowitz and Stegun 4.4.46 (a polynomial of degree 7 in |x|
-  /// times sqrt(1 - |x|)): |error| <= 2.2e-8 rad on [-1, 1] (tested), a
-  /// fifth of the library's time; the inverse cosines were most of the
-  /// triple overlaps' cost.
-  inline double acos_approx(const double x)
-  {
-    const double a = std::fabs(x);
-    const double p = ((((((-0.0012624911 * a + 0.0066700901) * a - 0.0170881256) * a + 0.0308918810) * a -
-                        0.0501743046) * a + 0.0889789874) * a - 0.2145988016) * a + 1.5707963050;
-    const double r = std::sqrt(std::max(0.0, 1.0 - a)) * p;
-    return x < 0.0 ? M_PI - r : r;
-  }
-
   /// Area of the intersection of two caps on the unit sphere, given the
   /// cosines of their angular radii (clamped to [-1, 1]; 1: empty cap, -1:
   /// the whole sphere) and of the angle between their axes [sr].
@@ -60,14 +48,70 @@ namespace hotpress::dem
     const double sa = std::sqrt(1.0 - ca * ca), sb = std::sqrt(1.0 - cb * cb);
     const double sg = std::sqrt(1.0 - cg * cg);
     if (!(cg > ca * cb - sa * sb)) // g >= a + b (cos(a + b), a + b in [0, 2 pi): below pi only is it a test)
-      if (acos_approx(ca) + acos_approx(cb) <= M_PI)
+      if (arccos(ca) + arccos(cb) <= M_PI)
         return 0.0;
     if (!(cg < ca * cb + sa * sb)) // g <= |a - b|: the smaller cap lies in the larger
       return 2.0 * M_PI * (1.0 - std::max(ca, cb));
-    const double phi_a = acos_approx(std::clamp((cb - ca * cg) / (sa * sg), -1.0, 1.0));
-    const double phi_b = acos_approx(std::clamp((ca - cb * cg) / (sb * sg), -1.0, 1.0));
-    const double psi   = acos_approx(std::clamp((cg - ca * cb) / (sa * sb), -1.0, 1.0));
+    const double phi_a = arccos(std::clamp((cb - ca * cg) / (sa * sg), -1.0, 1.0));
+    const double phi_b = arccos(std::clamp((ca - cb * cg) / (sb * sg), -1.0, 1.0));
+    const double psi   = arccos(std::clamp((cg - ca * cb) / (sa * sb), -1.0, 1.0));
     return std::max(0.0, 2.0 * (M_PI - psi) - 2.0 * phi_a * ca - 2.0 * phi_b * cb);
+  }
+
+  /// The closed form of Triple::faces (see there) for three spheres by
+  /// their radii and centre distances, without branches (the triple
+  /// kernel's vector lanes, dem/engine/triple_kernel.cc): returns 1 where the
+  /// three surfaces meet in two points and the centres are not nearly
+  /// collinear, with T [m^3] and the faces' areas A_p, A_j, A_k [m^2] (each
+  /// >= 0); 0 elsewhere (the outputs then meaningless).
+  HOTPRESS_LANE double triple_faces(const double r_p, const double r_j, const double r_k, const double d_pj,
+                                    const double d_pk, const double d_jk, double &T, double &A_p, double &A_j,
+                                    double &A_k)
+  {
+    // p at the origin, j at (d_pj, 0, 0), k at (xk, yk, 0), yk > 0
+    const double xk  = (d_pj * d_pj + d_pk * d_pk - d_jk * d_jk) / (2.0 * d_pj);
+    const double yk2 = d_pk * d_pk - xk * xk;
+    const double yk  = std::sqrt(std::max(yk2, 1e-8 * d_pk * d_pk));
+    // each centre's signed distance to the radical planes (l_ji = d_ij - l_ij)
+    const double l_pj = (d_pj * d_pj + r_p * r_p - r_j * r_j) / (2.0 * d_pj);
+    const double l_pk = (d_pk * d_pk + r_p * r_p - r_k * r_k) / (2.0 * d_pk);
+    const double l_jk = (d_jk * d_jk + r_j * r_j - r_k * r_k) / (2.0 * d_jk);
+    // the radical centre Q (Q.c_j = l_pj d_pj, Q.c_k = l_pk d_pk) and w^2 = r_p^2 - |Q|^2
+    const double qx = l_pj, qy = (l_pk * d_pk - qx * xk) / yk;
+    const double w2 = r_p * r_p - qx * qx - qy * qy;
+    // the cosines of the angles between the spheres' normals where they meet
+    const double c_pj = (r_p * r_p + r_j * r_j - d_pj * d_pj) / (2.0 * r_p * r_j);
+    const double c_pk = (r_p * r_p + r_k * r_k - d_pk * d_pk) / (2.0 * r_p * r_k);
+    const double c_jk = (r_j * r_j + r_k * r_k - d_jk * d_jk) / (2.0 * r_j * r_k);
+    const double s_pj2 = 1.0 - c_pj * c_pj, s_pk2 = 1.0 - c_pk * c_pk, s_jk2 = 1.0 - c_jk * c_jk;
+    // (selects on doubles, not a chain of &&: GCC 12 vectorises masks only of
+    // the width of the doubles)
+    double generic = yk2 > 1e-8 * d_pk * d_pk ? 1.0 : 0.0;
+    generic        = w2 > 0.0 ? generic : 0.0;
+    generic        = std::min(std::min(s_pj2, s_pk2), s_jk2) > 0.0 ? generic : 0.0;
+    const double tiny    = 1e-300; // (keeps the lanes that are not generic finite)
+    const double w       = std::sqrt(std::max(w2, 0.0));
+    const double q_pj = qy, q_pk = (qx * yk - qy * xk) / d_pk;
+    const double q_jk = ((d_pj - qx) * yk + qy * (xk - d_pj)) / d_jk;
+    const double rho2_pj = q_pj * q_pj + w * w, rho2_pk = q_pk * q_pk + w * w, rho2_jk = q_jk * q_jk + w * w;
+    auto half_arc = [&](const double q, const double rho2) {
+      return arccos(std::clamp(q / std::sqrt(std::max(rho2, tiny)), -1.0, 1.0));
+    };
+    const double th_pj = half_arc(q_pj, rho2_pj), th_pk = half_arc(q_pk, rho2_pk), th_jk = half_arc(q_jk, rho2_jk);
+    auto tau = [&](const double c_ab, const double c_ac, const double c_bc, const double s_ab2, const double s_ac2) {
+      return arccos(std::clamp((c_bc - c_ab * c_ac) / std::sqrt(std::max(s_ab2 * s_ac2, tiny)), -1.0, 1.0));
+    };
+    const double tau_p = tau(c_pj, c_pk, c_jk, s_pj2, s_pk2);
+    const double tau_j = tau(c_pj, c_jk, c_pk, s_pj2, s_jk2);
+    const double tau_k = tau(c_pk, c_jk, c_pj, s_pk2, s_jk2);
+    const double a_p = 2.0 * r_p * (r_p * (M_PI - tau_p) - th_pj * l_pj - th_pk * l_pk);
+    const double a_j = 2.0 * r_j * (r_j * (M_PI - tau_j) - th_pj * (d_pj - l_pj) - th_jk * l_jk);
+    const double a_k = 2.0 * r_k * (r_k * (M_PI - tau_k) - th_pk * (d_pk - l_pk) - th_jk * (d_jk - l_jk));
+    const double t = (r_p * a_p + r_j * a_j + r_k * a_k + d_pj * (w * q_pj - th_pj * rho2_pj) +
+                      d_pk * (w * q_pk - th_pk * rho2_pk) + d_jk * (w * q_jk - th_jk * rho2_jk)) /
+                     3.0;
+    T = std::max(0.0, t), A_p = std::max(0.0, a_p), A_j = std::max(0.0, a_j), A_k = std::max(0.0, a_k);
+    return generic;
   }
 
   /// Three spheres p, j, k by their radii and centre distances.
@@ -103,10 +147,39 @@ namespace hotpress::dem
     /// The same three spheres seen from j (that view's p is j) and from k.
     Triple from_j() const { return Triple{r_j, r_p, r_k, d_pj, d_jk, d_pk}; }
     Triple from_k() const { return Triple{r_k, r_p, r_j, d_pk, d_jk, d_pj}; }
+    /// T and the areas of the three faces of B_p ∩ B_j ∩ B_k (each sphere's
+    /// surface inside the other two: dT/dr_p, dT/dr_j, dT/dr_k).
+    struct Faces
+    {
+      double volume, area_p, area_j, area_k;
+    };
+    /// T and its faces in closed form where the three spheres' surfaces meet
+    /// in two points P+- (the generic case: each face a lune between P+ and
+    /// P- bounded by two circle arcs); false otherwise, and for nearly
+    /// collinear centres (then volume(), area_p() of each view). With Q the
+    /// radical centre (in the plane of the centres, P+- = Q +- w e_z), for
+    /// each pair the circle where their spheres meet, of radius rho_ij about
+    /// m_ij at the signed distance l_ij from centre i, q_ij = (Q - m_ij).u_ij
+    /// (u_ij towards the third centre) and the half-angle theta_ij =
+    /// acos(q_ij / rho_ij) of its arc inside the third sphere, and tau_i the
+    /// angle between the other two spheres' normals at P+ seen on sphere i
+    /// (cos tau_i = (c_jk - c_ij c_ik) / (s_ij s_ik), c_ij = (r_i^2 + r_j^2 -
+    /// d_ij^2) / (2 r_i r_j), the same at every point of the circle):
+    ///   A_i = 2 r_i^2 (pi - tau_i) - 2 r_i (theta_ij l_ij + theta_ik l_ik)   (Gauss-Bonnet),
+    ///   T   = (1/3) [sum_i r_i A_i + sum_pairs d_ij (w q_ij - theta_ij rho_ij^2)]
+    /// (the divergence theorem about Q, the faces' vector areas by Stokes
+    /// from their arcs; docs/model.md section 4.8). Against the 64-point
+    /// quadrature: docs and tests/dem/contact/test_triple_overlap.cc.
+    bool faces(Faces &out) const
+    {
+      return triple_faces(r_p, r_j, r_k, d_pj, d_pk, d_jk, out.volume, out.area_p, out.area_j, out.area_k) != 0.0;
+    }
     /// T, whichever sphere's surface meets the others' lens (the same value
     /// from each that does; 0 for three spheres that share no volume) [m^3].
     double shared_volume() const
     {
+      if (Faces f; faces(f))
+        return f.volume;
       if (caps_meet())
         return volume();
       const Triple j = from_j(), k = from_k();

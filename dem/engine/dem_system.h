@@ -31,6 +31,7 @@
 #include "dem/engine/maxwell_store.h"
 #include "dem/engine/particles.h"
 #include "dem/engine/triangles.h"
+#include "dem/engine/triple_kernel.h"
 #include "dem/engine/walls.h"
 #include "dem/specimen/specimen.h"
 
@@ -407,6 +408,9 @@ namespace hotpress::dem
     // scratch of conserve_mass() (not state)
     std::vector<double>       grown_, lens_volume_, lens_distance_, lens_share_i_, lens_area_i_, lens_area_j_;
     Adjacency                 lens_adjacency_; ///< bonds with a lens, for their triangles
+    TriangleList              lens_triangles_; ///< their triangles, while the pair list and lens_kept_ stay
+    std::vector<std::uint8_t> lens_kept_;      ///< which contacts had a lens when they were found
+    std::uint64_t             lens_triangles_generation_ = ~std::uint64_t(0); ///< list_generation_ then
     /// A triangle's shared volume and each particle's dT/dr (add_triple_overlaps)
     struct TripleRecord
     {
@@ -414,6 +418,7 @@ namespace hotpress::dem
       double        volume, area_p, area_a, area_b;
     };
     std::vector<std::vector<TripleRecord>> triple_records_; ///< per thread
+    std::vector<TripleBatch>               triple_batches_; ///< per thread: the triangles of the sweep (triple_kernel.h)
     /// A particle's balance in a sweep: its share of its lenses (less its
     /// triples'), the derivative, its sphere's area and what the sweep does.
     struct Balance

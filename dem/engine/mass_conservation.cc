@@ -56,6 +56,7 @@
 #include "dem/engine/dem_system.h"
 #include "dem/engine/thread_shares.h"
 #include "dem/engine/triangles.h"
+#include "dem/engine/triple_kernel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -71,41 +72,74 @@ namespace hotpress::dem
   // bonds shares, subtracted twice by its three lenses, is added back to its
   // particles' balances, shared by mass, and dT/dr_v to their derivatives.
   // Each triangle once (at its particle of least index), and only where one
-  // of its particles takes a Newton step; computed in the threads' shares of
-  // particles, then added in the order of the particles (the same sums for
-  // any number of threads). The free surface that decided exhaustion is the
-  // lenses' (an estimate from below: with the surface's second-order
-  // correction, which counts a part free where three caps overlap on it, the
-  // radii ran away on process I; docs/model.md section 4.8).
+  // of its particles takes a Newton step; gathered in the threads' shares of
+  // particles into batches, T and its faces in closed form on vector lanes
+  // (triple_kernel.h; the quadrature where the closed form does not hold),
+  // then added in the order of the particles (the same sums for any number
+  // of threads). The free surface that decided exhaustion is the lenses' (an
+  // estimate from below: with the surface's second-order correction, which
+  // counts a part free where three caps overlap on it, the radii ran away on
+  // process I; docs/model.md section 4.8).
   void DemSystem::add_triple_overlaps()
   {
     const ParticleStore &P = particles_;
     const PairContacts  &C = pairs_;
     const std::size_t    n = P.size();
-    lens_adjacency_.build(n, C.i, C.j, [&](const std::size_t k) { return lens_volume_[k] > 0.0; });
+    // the triangles change only with the pair list or the set of bonds with
+    // a lens: found again only then
+    bool same = lens_triangles_generation_ == list_generation_ && lens_kept_.size() == C.size();
+    lens_kept_.resize(C.size());
+    for (std::size_t k = 0; k < C.size(); ++k)
+      {
+        const std::uint8_t kept = lens_volume_[k] > 0.0;
+        same                    = same && lens_kept_[k] == kept;
+        lens_kept_[k]           = kept;
+      }
+    if (!same)
+      {
+        lens_adjacency_.build(n, C.i, C.j, [&](const std::size_t k) { return lens_kept_[k] != 0; });
+        lens_triangles_.build(lens_adjacency_);
+        lens_triangles_generation_ = list_generation_;
+      }
     triple_records_.resize(std::size_t(std::max(threads_, 1)));
+    triple_batches_.resize(triple_records_.size());
     for_thread_shares(threads_, n, [&](const std::size_t begin, const std::size_t end, const int t) {
+      TripleBatch &batch = triple_batches_[std::size_t(t)];
+      batch.clear();
+      for (std::size_t p = begin; p < end; ++p)
+        for (std::uint32_t x = lens_triangles_.start[p]; x < lens_triangles_.start[p + 1]; ++x)
+          {
+            const TriangleList::Triangle &t = lens_triangles_.at[x];
+            if (balance_[p].state == 2 || balance_[t.a].state == 2 || balance_[t.b].state == 2)
+              batch.push(std::uint32_t(p), t.a, t.b, P.r[p], P.r[t.a], P.r[t.b], lens_distance_[t.e_pa],
+                         lens_distance_[t.e_pb], lens_distance_[t.e_ab]);
+          }
+      compute_triple_faces(batch);
       std::vector<TripleRecord> &out = triple_records_[std::size_t(t)];
       out.clear();
-      for (std::size_t p = begin; p < end; ++p)
-        lens_adjacency_.triangles_at(std::uint32_t(p), true, [&](const std::uint32_t a, const std::uint32_t b,
-                                                                 const std::uint32_t ka, const std::uint32_t kb,
-                                                                 const std::uint32_t kab) {
-          if (balance_[p].state != 2 && balance_[a].state != 2 && balance_[b].state != 2)
-            return;
-          const Triple at_p{P.r[p], P.r[a], P.r[b], lens_distance_[ka], lens_distance_[kb], lens_distance_[kab]};
+      for (std::size_t e = 0; e < batch.size(); ++e)
+        {
+          const std::uint32_t p = batch.p[e], a = batch.a[e], b = batch.b[e];
+          // (dT/dr only where it enters a Newton step)
+          const bool np = balance_[p].state == 2, na = balance_[a].state == 2, nb = balance_[b].state == 2;
+          if (batch.generic[e] != 0.0)
+            {
+              if (batch.volume[e] > 0.0)
+                out.push_back(TripleRecord{p, a, b, batch.volume[e], np ? batch.area_p[e] : 0.0,
+                                           na ? batch.area_a[e] : 0.0, nb ? batch.area_b[e] : 0.0});
+              continue;
+            }
+          // no two points common to the three surfaces: the quadrature, from
+          // a sphere whose surface meets the others' lens
+          const Triple at_p{batch.r_p[e], batch.r_a[e], batch.r_b[e], batch.d_pa[e], batch.d_pb[e], batch.d_ab[e]};
           const Triple at_a = at_p.from_j(), at_b = at_p.from_k();
           const bool   mp = at_p.caps_meet(), ma = at_a.caps_meet(), mb = at_b.caps_meet();
           if (!mp && !ma && !mb)
-            return; // no shared volume (or a lens inside the third sphere: not met in a packing)
-          TripleRecord R{std::uint32_t(p), a, b, 0.0, 0.0, 0.0, 0.0};
-          R.volume = mp ? at_p.volume() : (ma ? at_a.volume() : at_b.volume());
-          // (dT/dr only where it enters a Newton step)
-          R.area_p = mp && balance_[p].state == 2 ? at_p.area_p() : 0.0;
-          R.area_a = ma && balance_[a].state == 2 ? at_a.area_p() : 0.0;
-          R.area_b = mb && balance_[b].state == 2 ? at_b.area_p() : 0.0;
-          out.push_back(R);
-        });
+            continue; // no shared volume (or a lens inside the third sphere: not met in a packing)
+          out.push_back(TripleRecord{p, a, b, mp ? at_p.volume() : (ma ? at_a.volume() : at_b.volume()),
+                                     mp && np ? at_p.area_p() : 0.0, ma && na ? at_a.area_p() : 0.0,
+                                     mb && nb ? at_b.area_p() : 0.0});
+        }
     });
     for (const auto &records : triple_records_)
       for (const TripleRecord &R : records)

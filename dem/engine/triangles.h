@@ -15,6 +15,7 @@ namespace hotpress::dem
   struct Adjacency
   {
     std::vector<std::uint32_t> start, neighbour, edge;
+    std::vector<std::uint32_t> fill; ///< (scratch of build)
 
     /// From the edges (i[e], j[e]) for which keep(e) holds, over n particles.
     template <class Keep>
@@ -28,25 +29,24 @@ namespace hotpress::dem
       for (std::size_t p = 0; p < n; ++p)
         start[p + 1] += start[p];
       neighbour.resize(start[n]), edge.resize(start[n]);
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      fill.assign(start.begin(), start.end() - 1);
       for (std::size_t e = 0; e < i.size(); ++e)
         if (keep(e))
           {
             neighbour[fill[i[e]]] = j[e], edge[fill[i[e]]++] = std::uint32_t(e);
             neighbour[fill[j[e]]] = i[e], edge[fill[j[e]]++] = std::uint32_t(e);
           }
-      // sorted by neighbour, so that the triangles come in one order for any
-      // order of the contacts
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> row;
+      // sorted by neighbour (insertion, the rows are a few long), so that the
+      // triangles come in one order for any order of the contacts
       for (std::size_t p = 0; p < n; ++p)
-        {
-          row.clear();
-          for (std::uint32_t e = start[p]; e < start[p + 1]; ++e)
-            row.emplace_back(neighbour[e], edge[e]);
-          std::sort(row.begin(), row.end());
-          for (std::uint32_t e = start[p]; e < start[p + 1]; ++e)
-            neighbour[e] = row[e - start[p]].first, edge[e] = row[e - start[p]].second;
-        }
+        for (std::uint32_t x = start[p] + 1; x < start[p + 1]; ++x)
+          {
+            const std::uint32_t a = neighbour[x], e = edge[x];
+            std::uint32_t       y = x;
+            for (; y > start[p] && neighbour[y - 1] > a; --y)
+              neighbour[y] = neighbour[y - 1], edge[y] = edge[y - 1];
+            neighbour[y] = a, edge[y] = e;
+          }
     }
 
     /// each(a, b, e_pa, e_pb, e_ab) for the triangles (p, a, b), a < b, at p;
@@ -75,5 +75,55 @@ namespace hotpress::dem
             }
         }
     }
+  };
+
+  /// The triangles (p, a, b), p < a < b, of an adjacency, by p (CSR): kept
+  /// while the graph does not change (the mass balance's bonds with a lens
+  /// change far less often than its sweeps come).
+  struct TriangleList
+  {
+    struct Triangle
+    {
+      std::uint32_t a, b, e_pa, e_pb, e_ab;
+    };
+    std::vector<std::uint32_t> start; ///< the triangles at p: at[start[p]] .. at[start[p + 1]]
+    std::vector<Triangle>      at;
+
+    void build(const Adjacency &adjacency)
+    {
+      const std::size_t n = adjacency.start.empty() ? 0 : adjacency.start.size() - 1;
+      const auto &start_of = adjacency.start, &neighbour = adjacency.neighbour, &edge = adjacency.edge;
+      start.assign(n + 1, 0);
+      at.clear();
+      // p's neighbours marked (with the edge to each), then each neighbour
+      // a > p's neighbours b > a looked up: the triangles in the order of
+      // Adjacency::triangles_at (a, then b, increasing) without its merge's
+      // unpredictable branches
+      mark.assign(n, 0);
+      slot.resize(n);
+      for (std::size_t p = 0; p < n; ++p)
+        {
+          start[p]                 = std::uint32_t(at.size());
+          const std::uint32_t stamp = std::uint32_t(p) + 1;
+          for (std::uint32_t x = start_of[p]; x < start_of[p + 1]; ++x)
+            mark[neighbour[x]] = stamp, slot[neighbour[x]] = edge[x];
+          for (std::uint32_t x = start_of[p]; x < start_of[p + 1]; ++x)
+            {
+              const std::uint32_t a = neighbour[x];
+              if (a < p)
+                continue;
+              for (std::uint32_t z = start_of[a]; z < start_of[a + 1]; ++z)
+                {
+                  const std::uint32_t b = neighbour[z];
+                  if (b > a && mark[b] == stamp)
+                    at.push_back(Triangle{a, b, edge[x], slot[b], edge[z]});
+                }
+            }
+        }
+      start[n] = std::uint32_t(at.size());
+    }
+
+  private:
+    std::vector<std::uint32_t> mark, slot; ///< (scratch of build)
   };
 } // namespace hotpress::dem

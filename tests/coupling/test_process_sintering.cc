@@ -2,7 +2,8 @@
 // small specimen with one thread (docs/model.md sections 7 (rigid die), 4 (sintering) and 8 (density)):
 //  * heating below the activation temperature leaves the relative density
 //    unchanged when the die expands like the powder (the volume grows with the
-//    particles, and so does the theoretical density);
+//    particles, and so does the theoretical density), and the graphite die
+//    raises it by its radial misfit;
 //  * a short process (fast heating to 1400 degC, short hold, fast cooling):
 //    the density rises in the sintering stages, is kept on cooling below the
 //    activation temperature, and the bonds stay cohesive.
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -71,6 +73,58 @@ TEST(Process, RelativeDensityUnchangedWhileHeatingBelowActivation)
   // target); the envelope, over the whole specimen, within 2e-3
   EXPECT_LT(max_dev, 3e-3);
   EXPECT_LT(max_env, 2e-3);
+}
+
+TEST(Process, TheGraphiteDieRaisesTheDensityWhileHeatingBelowActivationByItsRadialMisfit)
+{
+  // docs/model.md 9 (why the tooling matters) and README "Where the model
+  // differs": NiAl expands more than graphite, so heating in the graphite
+  // die presses the compact radially. Without wall friction (which adds the
+  // friction's reversal as the compact rises along the wall) a die expanding
+  // like NiAl leaves the density flat, and the graphite die raises it by its
+  // radial misfit m: a compact held radially and free axially under constant
+  // axial stress changes its volume by -2 (1 - 2 nu)/(1 - nu) m, a density
+  // rise of 0.67-1.65 rho m for a packing Poisson ratio of 0.40-0.15. That
+  // alone is more than the +-3e-3 of issue 13's target for heating below
+  // T_act (measured: +3.6e-3 against +0.7e-3 for the NiAl-like die).
+  const std::vector<std::string> base = {"Run/stop time [min]=48", "Die/wall friction coefficient=0"};
+  std::vector<std::string>       like = base;
+  like.push_back("Die/bore expansion=constant");
+  like.push_back("Die/bore CTE [1/K]=11.5e-6");
+  struct Rise
+  {
+    double rho0 = NAN, rise = 0.0, misfit = 0.0, T_end = 0.0;
+  };
+  auto rise = [](const History &h) {
+    const auto scale = h.table.numeric_column("particle_radius_scale");
+    const auto bore  = h.table.numeric_column("die_radius_m");
+    Rise       out;
+    std::size_t first = h.t.size(), last = 0;
+    for (std::size_t k = 0; k < h.t.size(); ++k)
+      if (h.stage[k] == "heating" && h.T[k] < 673.0)
+        first = std::min(first, k), last = k;
+    if (first >= h.t.size())
+      return out;
+    out.rho0   = h.rho[first];
+    out.rise   = h.rho[last] - h.rho[first];
+    out.misfit = (scale[last] / scale[first] - 1.0) - (bore[last] / bore[first] - 1.0);
+    out.T_end  = h.T[last];
+    return out;
+  };
+  const Rise niAl = rise(run_case("heating_frictionless_expanding_bore", like));
+  const Rise gr   = rise(run_case("heating_frictionless_graphite_bore", base));
+  std::printf("[process] heating to %.0f degC, no wall friction: NiAl-like bore %+.2e, graphite bore %+.2e "
+              "(misfit %.2e, rho m %.2e)\n",
+              gr.T_end, niAl.rise, gr.rise, gr.misfit, gr.rho0 * gr.misfit);
+  ASSERT_FALSE(std::isnan(niAl.rho0) || std::isnan(gr.rho0)) << "no heating rows";
+  EXPECT_GT(gr.T_end, 600.0);
+  EXPECT_LT(std::fabs(niAl.misfit), 1e-4) << "the NiAl-like bore follows the particles";
+  EXPECT_LT(std::fabs(niAl.rise), 1.5e-3);
+  EXPECT_GT(gr.misfit, 4e-3);
+  const double radial = gr.rise - niAl.rise;
+  EXPECT_GT(radial, 0.67 * gr.rho0 * gr.misfit);
+  EXPECT_LT(radial, 1.65 * gr.rho0 * gr.misfit);
+  EXPECT_GT(gr.rise, 3e-3) << "the misfit alone exceeds issue 13's +-3e-3 (README, docs/model.md 9)";
 }
 
 TEST(Process, SlowFlowMassScalingWhileFrozenAndTheRunsOwnThroughActivation)

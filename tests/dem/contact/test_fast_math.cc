@@ -39,3 +39,24 @@ TEST(FastMath, OneMinusExpMatchesExpm1ToAnUlp)
   EXPECT_EQ(hotpress::dem::one_minus_exp_neg(800.0), 1.0);
   EXPECT_EQ(hotpress::dem::one_minus_exp_neg(1e-20), 1e-20); // no cancellation
 }
+
+TEST(FastMath, ArccosMatchesTheLibraryToARounding)
+{
+  double worst = 0.0;
+  for (int k = 0; k <= 2000000; ++k)
+    {
+      const double x = -1.0 + 1e-6 * k;
+      worst          = std::max(worst, std::fabs(hotpress::dem::arccos(x) - std::acos(x)));
+    }
+  hotpress::dem::Random rng(29);
+  for (int k = 0; k < 200000; ++k) // near the ends, where arccos behaves as sqrt(1 - |x|)
+    {
+      const double x = (k % 2 ? 1.0 : -1.0) * (1.0 - std::pow(10.0, -16.0 * rng.uniform()));
+      worst          = std::max(worst, std::fabs(hotpress::dem::arccos(x) - std::acos(x)));
+    }
+  EXPECT_LE(worst, 4.5e-16); // one rounding of pi
+  EXPECT_EQ(hotpress::dem::arccos(1.0), 0.0);
+  EXPECT_NEAR(hotpress::dem::arccos(-1.0), M_PI, 4.5e-16);
+  EXPECT_NEAR(hotpress::dem::arccos(0.0), 0.5 * M_PI, 2.3e-16);
+  EXPECT_NEAR(hotpress::dem::arccos(0.5), M_PI / 3.0, 2.3e-16); // (the switch of the two forms)
+}

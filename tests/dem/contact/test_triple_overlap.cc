@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -43,7 +44,7 @@ TEST(TripleOverlap, CapIntersectionAreaAgainstClosedForms)
     << "the smaller inside the larger";
   EXPECT_NEAR(cap_intersection_area(-1.0, c, 0.2), 2.0 * M_PI * (1.0 - c), 1e-14) << "one cap the sphere";
   for (const double g : {0.2, 1.0, 2.5}) // two hemispheres: a lune of angle pi - g
-    EXPECT_NEAR(cap_intersection_area(0.0, 0.0, std::cos(g)), 2.0 * (M_PI - g), 1e-7) << g; // (acos_approx: 2.2e-8 rad)
+    EXPECT_NEAR(cap_intersection_area(0.0, 0.0, std::cos(g)), 2.0 * (M_PI - g), 1e-7) << g; // (arccos: one rounding)
   // two equal caps just apart meet in a sliver; just inside each other, nearly the cap
   EXPECT_LT(cap_intersection_area(c, c, std::cos(1.2 - 1e-6)), 1e-6);
   EXPECT_NEAR(cap_intersection_area(c, c, std::cos(1e-6)), 2.0 * M_PI * (1.0 - c), 1e-5);
@@ -81,18 +82,59 @@ TEST(TripleOverlap, VolumeAgainstMonteCarlo)
     {
       const auto [mc, error] = monte_carlo(t, 4000000, 7);
       EXPECT_NEAR(t.volume(), mc, 4.0 * error) << t.r_p << " " << t.r_j << " " << t.r_k;
+      Triple::Faces f{};
+      ASSERT_TRUE(t.faces(f));
+      EXPECT_NEAR(f.volume, mc, 4.0 * error) << "closed form";
       EXPECT_GT(mc, 0.0);
     }
 }
 
-TEST(TripleOverlap, ApproximateArccosWithinItsBound)
+TEST(TripleOverlap, ClosedFormAgainstTheQuadrature)
 {
-  double worst = 0.0;
-  for (int k = 0; k <= 200000; ++k)
+  // random triples of a packing (radii 0.5-1.5, each pair overlapping by up
+  // to a quarter of its radii's sum): T and the faces' areas in closed form
+  // against the 64-point quadrature and the Gauss-Bonnet areas of each view
+  std::mt19937_64                        g(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int                                    generic = 0, tried = 0;
+  while (generic < 3000)
     {
-      const double x = -1.0 + 1e-5 * k;
-      worst          = std::max(worst, std::fabs(acos_approx(x) - std::acos(x)));
+      Triple t{0.5 + u(g), 0.5 + u(g), 0.5 + u(g), 0.0, 0.0, 0.0};
+      t.d_pj = (t.r_p + t.r_j) * (0.75 + 0.25 * u(g));
+      t.d_pk = (t.r_p + t.r_k) * (0.75 + 0.25 * u(g));
+      t.d_jk = (t.r_j + t.r_k) * (0.75 + 0.25 * u(g));
+      if (t.d_jk >= t.d_pj + t.d_pk || t.d_pj >= t.d_jk + t.d_pk || t.d_pk >= t.d_pj + t.d_jk)
+        continue;
+      ++tried;
+      Triple::Faces f{};
+      if (!t.faces(f))
+        continue;
+      ++generic;
+      // the quadrature from each view: its kinks (a cap inside the other)
+      // cost one view or another up to 1e-6 of T; the median of the three
+      auto quadrature = [](const Triple &v) {
+        return v.unit_area(v.r_p) > 0.0
+                 ? integrate_cosine<64>(v.nearest(), v.r_p, [&](const double x) { return x * x * v.unit_area(x); })
+                 : 0.0;
+      };
+      double q[3] = {quadrature(t), quadrature(t.from_j()), quadrature(t.from_k())};
+      std::sort(q, q + 3);
+      const double r3 = t.r_p * t.r_p * t.r_p;
+      ASSERT_NEAR(f.volume, q[1], 2e-6 * q[1] + 1e-12 * r3) << t.r_p << " " << t.r_j << " " << t.r_k << " " << t.d_pj
+                                                           << " " << t.d_pk << " " << t.d_jk;
+      const double scale = t.r_p * t.r_p;
+      ASSERT_NEAR(f.area_p, t.area_p(), 1e-9 * t.area_p() + 1e-11 * scale);
+      ASSERT_NEAR(f.area_j, t.from_j().area_p(), 1e-9 * f.area_j + 1e-11 * scale);
+      ASSERT_NEAR(f.area_k, t.from_k().area_p(), 1e-9 * f.area_k + 1e-11 * scale);
+      EXPECT_EQ(t.shared_volume(), f.volume);
     }
-  EXPECT_LT(worst, 2.5e-8);
-  EXPECT_GT(worst, 1e-9) << "an approximation (if this fails, the bound in the header is stale)";
+  EXPECT_GT(tried, generic) << "some triples of the sample are not generic";
+  // not generic: k holds the whole lens of p and j (the quadrature gives it),
+  // and k apart from that lens
+  Triple::Faces f{};
+  EXPECT_FALSE((Triple{1.0, 1.0, 3.0, 1.5, 1.0, 1.0}.faces(f)));
+  EXPECT_FALSE((Triple{1.0, 1.0, 1.0, 1.9, 1.9, 1.9}.faces(f)));
+  // nearly collinear centres are left to the quadrature
+  EXPECT_FALSE((Triple{1.0, 1.0, 1.0, 1.2, 2.4 - 1e-9, 1.2}.faces(f)));
 }
+

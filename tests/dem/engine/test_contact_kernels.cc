@@ -1,16 +1,21 @@
 // Unit tests of the contact kernels (pair_kernel.cc, wall_kernel.cc): the
 // same laws on vector lanes as the general loops (pair_forces.cc,
 // wall_forces.cc), other rounding; results independent of the thread count.
+// The triple kernel (triple_kernel.cc): the closed form on vector lanes.
 
 #include "dem/engine/dem_system.h"
+#include "dem/contact/triple_overlap.h"
 #include "dem/engine/measurements.h"
+#include "dem/engine/triple_kernel.h"
 #include "dem_test_utils.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -206,4 +211,49 @@ TEST(DemSystem, BondKernelFollowsTheGeneralLoopAndIgnoresTheThreadCount)
       EXPECT_LT(worst, 2e-11) << "m, T = " << T_mid << ", " << T_hot << " (the particles are 2-8 um)";
       EXPECT_GT(worst, 0.0) << "the two paths are distinct code";
     }
+}
+
+TEST(TripleKernel, EachTriangleGetsTheSameBitsInAnyLaneAndFollowsTheScalarForm)
+{
+  // 37 triangles (generic and not), then the same in reverse order after one
+  // more: each moves between the vector body and the scalar remainder
+  std::mt19937_64                        g(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 6>>     in;
+  while (in.size() < 37)
+    {
+      const double rp = 0.5 + u(g), ra = 0.5 + u(g), rb = 0.5 + u(g);
+      const double dpa = (rp + ra) * (0.7 + 0.3 * u(g)), dpb = (rp + rb) * (0.7 + 0.3 * u(g)),
+                   dab = (ra + rb) * (0.7 + 0.3 * u(g));
+      if (dab < dpa + dpb && dpa < dab + dpb && dpb < dpa + dab)
+        in.push_back({rp, ra, rb, dpa, dpb, dab});
+    }
+  hotpress::dem::TripleBatch forward, backward;
+  for (std::size_t e = 0; e < in.size(); ++e)
+    forward.push(std::uint32_t(e), 0, 0, in[e][0], in[e][1], in[e][2], in[e][3], in[e][4], in[e][5]);
+  backward.push(0, 0, 0, 1.0, 1.0, 1.0, 1.5, 1.5, 1.5);
+  for (std::size_t e = in.size(); e-- > 0;)
+    backward.push(std::uint32_t(e), 0, 0, in[e][0], in[e][1], in[e][2], in[e][3], in[e][4], in[e][5]);
+  hotpress::dem::compute_triple_faces(forward);
+  hotpress::dem::compute_triple_faces(backward);
+  int generic = 0;
+  for (std::size_t e = 0; e < in.size(); ++e)
+    {
+      const std::size_t b = in.size() - e; // its place in backward
+      EXPECT_EQ(forward.generic[e], backward.generic[b]);
+      if (forward.generic[e] == 0.0)
+        continue;
+      ++generic;
+      EXPECT_EQ(forward.volume[e], backward.volume[b]) << e;
+      EXPECT_EQ(forward.area_p[e], backward.area_p[b]) << e;
+      EXPECT_EQ(forward.area_a[e], backward.area_a[b]) << e;
+      EXPECT_EQ(forward.area_b[e], backward.area_b[b]) << e;
+      const hotpress::dem::Triple t{in[e][0], in[e][1], in[e][2], in[e][3], in[e][4], in[e][5]};
+      hotpress::dem::Triple::Faces f{};
+      ASSERT_TRUE(t.faces(f));
+      EXPECT_NEAR(forward.volume[e], f.volume, 1e-12 * f.volume + 1e-15);
+      EXPECT_NEAR(forward.area_p[e], f.area_p, 1e-12 * f.area_p + 1e-15);
+    }
+  EXPECT_GT(generic, 10);
+  EXPECT_LT(generic, int(in.size())) << "some not generic";
 }
