@@ -3,7 +3,8 @@
 // cannot be vectorised. Each is exact to a few ulp, tested against the
 // library function (tests/dem/contact/test_fast_math.cc), and written
 // without branches or library calls, so that the contact kernel
-// (dem/engine/pair_kernel.cc) runs them on whole vector registers.
+// (dem/engine/pair_kernel.cc) and the triple kernel
+// (dem/engine/triple_kernel.cc) run them on whole vector registers.
 
 #include <algorithm>
 #include <cmath>

@@ -17,12 +17,18 @@
 //   cos psi   = (cos g - cos a_j cos a_k) / (sin a_j sin a_k),
 //
 // for |a_j - a_k| < g < a_j + a_k; the smaller cap for g <= |a_j - a_k|, 0
-// for g >= a_j + a_k. The volume: T = integral over s in [0, r_p] of
-// s^2 A(s) ds, by 8-point Gauss-Legendre after a cosine substitution on the
-// s where the caps meet, from the distance of p to the convex B_j ∩ B_k
-// (nearest(), closed form) to r_p. Error against 64 points and the library's
-// arccos: median 3.5e-7, at most 4.8e-4 of T over 8 034 random triples;
-// against Monte Carlo and closed forms in tests/dem/contact/test_triple_overlap.cc.
+// for g >= a_j + a_k.
+//
+// The volume: where the three surfaces meet in two points (the generic
+// case of a packing's triangles), T and all three faces' areas in closed
+// form (triple_faces, Triple::faces: Gauss-Bonnet and the divergence
+// theorem; median 1e-12 of T against the 64-point quadrature). Elsewhere
+// T = integral over s in [0, r_p] of s^2 A(s) ds (Triple::volume), by
+// 8-point Gauss-Legendre after a cosine substitution on the s where the
+// caps meet, from the distance of p to the convex B_j ∩ B_k (nearest(),
+// closed form) to r_p: median 4e-9, at most 9e-4 of T against 64 points.
+// Tests against Monte Carlo, the quadrature and closed forms in
+// tests/dem/contact/test_triple_overlap.cc.
 
 #include "dem/contact/fast_math.h"
 #include "dem/contact/gauss_legendre.h"
