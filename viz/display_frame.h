@@ -42,12 +42,12 @@ namespace hotpress::viz
 
     Vector3 rotate(const double x, const double y, const double z) const
     {
-      return die_axes ? Vector3{x, z, -y} : Vector3{x, y, z};
+      return die_axes ? Vector3{{x, z, -y}} : Vector3{{x, y, z}};
     }
     Vector3 point(const double x, const double y, const double z) const
     {
       const Vector3 q = rotate(x, y, z);
-      return {offset[0] + scale * q[0], offset[1] + scale * q[1], offset[2] + scale * q[2]};
+      return {{offset[0] + scale * q[0], offset[1] + scale * q[1], offset[2] + scale * q[2]}};
     }
     /// Q sigma Q^T in the order xx, yy, zz, xy, yz, xz.
     SymmetricTensor rotate(const SymmetricTensor &s) const
@@ -55,7 +55,7 @@ namespace hotpress::viz
       if (!die_axes)
         return s;
       // rows of Q: X = x, Y = z, Z = -y
-      return {s[0], s[2], s[1], s[5], -s[4], -s[3]};
+      return {{s[0], s[2], s[1], s[5], -s[4], -s[3]}};
     }
   };
 
