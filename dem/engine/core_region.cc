@@ -293,9 +293,8 @@ namespace hotpress::dem
           return std::sqrt((P.x[j] - P.x[i]) * (P.x[j] - P.x[i]) + (P.y[j] - P.y[i]) * (P.y[j] - P.y[i]) +
                            (P.z[j] - P.z[i]) * (P.z[j] - P.z[i]));
         };
-        for (std::uint32_t p = 0; p < P.size(); ++p)
-          adjacency.triangles_at(p, true, [&](const std::uint32_t a, const std::uint32_t b, std::uint32_t,
-                                              std::uint32_t, std::uint32_t) {
+        adjacency.each_triangle([&](const std::uint32_t p, const std::uint32_t a, const std::uint32_t b,
+                                    std::uint32_t, std::uint32_t, std::uint32_t) {
             // (the radical centre first: most triples lie outside the core)
             double c[3];
             radical_centre(P, p, a, b, c);

@@ -321,12 +321,11 @@ namespace hotpress::dem
         adjacency.build(P.size(), C.i, C.j, [&](const std::size_t k) {
           return dv[k] > 0.0 && lens(P.r[C.i[k]], P.r[C.j[k]], dv[k]).volume() > 0.0;
         });
-        for (std::uint32_t p = 0; p < P.size(); ++p)
-          adjacency.triangles_at(p, true, [&](const std::uint32_t a, const std::uint32_t b, const std::uint32_t ka,
-                                              const std::uint32_t kb, const std::uint32_t kab) {
-            const Triple t{P.r[p], P.r[a], P.r[b], dv[ka], dv[kb], dv[kab]};
-            V += t.shared_volume();
-          });
+        adjacency.each_triangle([&](const std::uint32_t p, const std::uint32_t a, const std::uint32_t b,
+                                    const std::uint32_t ka, const std::uint32_t kb, const std::uint32_t kab) {
+          const Triple t{P.r[p], P.r[a], P.r[b], dv[ka], dv[kb], dv[kab]};
+          V += t.shared_volume();
+        });
       }
     return V;
   }

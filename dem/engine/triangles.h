@@ -49,32 +49,38 @@ namespace hotpress::dem
           }
     }
 
-    /// each(a, b, e_pa, e_pb, e_ab) for the triangles (p, a, b), a < b, at p;
-    /// with @p smallest only those where p < a (each triangle once over all p).
+    /// each(p, a, b, e_pa, e_pb, e_ab) for every triangle p < a < b, in the
+    /// order of p, then a, then b: p's neighbours marked (with the edge to
+    /// each), then each neighbour a > p's neighbours b > a looked up (no
+    /// merge of sorted rows, whose branches the processor cannot predict).
     template <class Each>
-    void triangles_at(const std::uint32_t p, const bool smallest, const Each &each) const
+    void each_triangle(const Each &each)
     {
-      for (std::uint32_t x = start[p]; x < start[p + 1]; ++x)
+      const std::size_t n = start.empty() ? 0 : start.size() - 1;
+      mark.assign(n, 0);
+      slot.resize(n);
+      for (std::size_t p = 0; p < n; ++p)
         {
-          const std::uint32_t a = neighbour[x];
-          if (smallest && a < p)
-            continue;
-          // b in both rows, b > a: a merge of the two sorted rows
-          std::uint32_t y = x + 1, z = start[a];
-          while (y < start[p + 1] && z < start[a + 1])
+          const std::uint32_t stamp = std::uint32_t(p) + 1;
+          for (std::uint32_t x = start[p]; x < start[p + 1]; ++x)
+            mark[neighbour[x]] = stamp, slot[neighbour[x]] = edge[x];
+          for (std::uint32_t x = start[p]; x < start[p + 1]; ++x)
             {
-              if (neighbour[y] < neighbour[z])
-                ++y;
-              else if (neighbour[z] < neighbour[y])
-                ++z;
-              else
+              const std::uint32_t a = neighbour[x];
+              if (a < p)
+                continue;
+              for (std::uint32_t z = start[a]; z < start[a + 1]; ++z)
                 {
-                  each(a, neighbour[y], edge[x], edge[y], edge[z]);
-                  ++y, ++z;
+                  const std::uint32_t b = neighbour[z];
+                  if (b > a && mark[b] == stamp)
+                    each(std::uint32_t(p), a, b, edge[x], slot[b], edge[z]);
                 }
             }
         }
     }
+
+  private:
+    std::vector<std::uint32_t> mark, slot; ///< (scratch of each_triangle)
   };
 
   /// The triangles (p, a, b), p < a < b, of an adjacency, by p (CSR): kept
@@ -89,41 +95,20 @@ namespace hotpress::dem
     std::vector<std::uint32_t> start; ///< the triangles at p: at[start[p]] .. at[start[p + 1]]
     std::vector<Triangle>      at;
 
-    void build(const Adjacency &adjacency)
+    void build(Adjacency &adjacency)
     {
       const std::size_t n = adjacency.start.empty() ? 0 : adjacency.start.size() - 1;
-      const auto &start_of = adjacency.start, &neighbour = adjacency.neighbour, &edge = adjacency.edge;
       start.assign(n + 1, 0);
       at.clear();
-      // p's neighbours marked (with the edge to each), then each neighbour
-      // a > p's neighbours b > a looked up: the triangles in the order of
-      // Adjacency::triangles_at (a, then b, increasing) without its merge's
-      // unpredictable branches
-      mark.assign(n, 0);
-      slot.resize(n);
-      for (std::size_t p = 0; p < n; ++p)
-        {
-          start[p]                 = std::uint32_t(at.size());
-          const std::uint32_t stamp = std::uint32_t(p) + 1;
-          for (std::uint32_t x = start_of[p]; x < start_of[p + 1]; ++x)
-            mark[neighbour[x]] = stamp, slot[neighbour[x]] = edge[x];
-          for (std::uint32_t x = start_of[p]; x < start_of[p + 1]; ++x)
-            {
-              const std::uint32_t a = neighbour[x];
-              if (a < p)
-                continue;
-              for (std::uint32_t z = start_of[a]; z < start_of[a + 1]; ++z)
-                {
-                  const std::uint32_t b = neighbour[z];
-                  if (b > a && mark[b] == stamp)
-                    at.push_back(Triangle{a, b, edge[x], slot[b], edge[z]});
-                }
-            }
-        }
-      start[n] = std::uint32_t(at.size());
+      std::uint32_t next = 0; // the first particle whose start is not set
+      adjacency.each_triangle([&](const std::uint32_t p, const std::uint32_t a, const std::uint32_t b,
+                                  const std::uint32_t e_pa, const std::uint32_t e_pb, const std::uint32_t e_ab) {
+        for (; next <= p; ++next)
+          start[next] = std::uint32_t(at.size());
+        at.push_back(Triangle{a, b, e_pa, e_pb, e_ab});
+      });
+      for (; next <= n; ++next)
+        start[next] = std::uint32_t(at.size());
     }
-
-  private:
-    std::vector<std::uint32_t> mark, slot; ///< (scratch of build)
   };
 } // namespace hotpress::dem
