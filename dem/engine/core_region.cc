@@ -15,17 +15,6 @@ namespace hotpress::dem
 {
   namespace
   {
-    const GaussLegendre<8> &gl8() { return gauss_legendre<8>(); }
-    const GaussLegendre<4> &gl4() { return gauss_legendre<4>(); }
-
-    /// Integral over [a, b] of f by 12-point Gauss-Legendre after a cosine
-    /// substitution (gauss_legendre.h).
-    template <class F>
-    double integrate12(const double a, const double b, const F &f)
-    {
-      return integrate_cosine<12>(a, b, f);
-    }
-
     bool inside(const CoreRegion &c, const double x, const double y, const double z)
     {
       return (z >= c.z_min) & (z <= c.z_max) & (x * x + y * y <= c.radius * c.radius);
@@ -87,8 +76,8 @@ namespace hotpress::dem
         }
       };
       static const Angles angles;
-      const auto   &gt = gl8();
-      const auto   &gu = gl4();
+      const auto   &gt = gauss_legendre<8>();
+      const auto   &gu = gauss_legendre<4>();
       const double  tm = 0.5 * (t0 + r), th = 0.5 * (r - t0);
       // a ring of radius rr about c reaches rr sqrt(1 - e_z^2) up and down
       // and at most rr sideways: wholly inside or outside the core by more
@@ -193,7 +182,7 @@ namespace hotpress::dem
         std::swap(cuts[l], cuts[l - 1]);
     double v = 0.0;
     for (std::size_t k = 0; k + 1 < n_cuts; ++k)
-      v += integrate12(cuts[k], cuts[k + 1], [&](const double t) {
+      v += integrate_cosine<12>(cuts[k], cuts[k + 1], [&](const double t) {
         const double rho = std::sqrt(std::max(0.0, r * r - (t - z) * (t - z)));
         return circle_intersection_area(R, rho, d);
       });
@@ -264,14 +253,17 @@ namespace hotpress::dem
         out.spheres_cut += cut ? 1 : 0;
         V += sphere_in_core(core, P.x[p], P.y[p], P.z[p], r);
       }
+    // (each touching pair's centre distance, for the triple overlaps; 0 apart)
+    std::vector<double> distance(C.size(), 0.0);
     for (std::size_t k = 0; k < C.size(); ++k)
       {
         const std::uint32_t i = C.i[k], j = C.j[k];
         const double ci[3] = {P.x[i], P.y[i], P.z[i]}, cj[3] = {P.x[j], P.y[j], P.z[j]};
         const double dx = cj[0] - ci[0], dy = cj[1] - ci[1], dz = cj[2] - ci[2];
-        const double rs = P.r[i] + P.r[j];
-        if (!(dx * dx + dy * dy + dz * dz < rs * rs))
+        const double rs = P.r[i] + P.r[j], d2 = dx * dx + dy * dy + dz * dz;
+        if (!(d2 < rs * rs))
           continue;
+        distance[k] = std::sqrt(d2);
         ++out.lenses_counted;
         V -= lens_in_core(core, ci, P.r[i], cj, P.r[j]);
       }
@@ -281,26 +273,16 @@ namespace hotpress::dem
     const DemParameters &par = system.parameters();
     if (par.sintering.mass_conservation && par.sintering.triple_overlaps)
       {
-        auto touching = [&](const std::size_t k) {
-          const std::uint32_t i = C.i[k], j = C.j[k];
-          const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], dz = P.z[j] - P.z[i];
-          const double rs = P.r[i] + P.r[j];
-          return dx * dx + dy * dy + dz * dz < rs * rs;
-        };
         Adjacency adjacency;
-        adjacency.build(P.size(), C.i, C.j, touching);
-        auto distance = [&](const std::uint32_t i, const std::uint32_t j) {
-          return std::sqrt((P.x[j] - P.x[i]) * (P.x[j] - P.x[i]) + (P.y[j] - P.y[i]) * (P.y[j] - P.y[i]) +
-                           (P.z[j] - P.z[i]) * (P.z[j] - P.z[i]));
-        };
+        adjacency.build(P.size(), C.i, C.j, [&](const std::size_t k) { return distance[k] > 0.0; });
         adjacency.each_triangle([&](const std::uint32_t p, const std::uint32_t a, const std::uint32_t b,
-                                    std::uint32_t, std::uint32_t, std::uint32_t) {
+                                    const std::uint32_t ka, const std::uint32_t kb, const std::uint32_t kab) {
             // (the radical centre first: most triples lie outside the core)
             double c[3];
             radical_centre(P, p, a, b, c);
             if (!inside(core, c[0], c[1], c[2]))
               return;
-            const Triple t{P.r[p], P.r[a], P.r[b], distance(p, a), distance(p, b), distance(a, b)};
+            const Triple t{P.r[p], P.r[a], P.r[b], distance[ka], distance[kb], distance[kab]};
             const double T = t.shared_volume();
             if (!(T > 0.0))
               return;

@@ -4,7 +4,6 @@
 // fraction (core_region.cc) add back the volume three spheres share
 // (docs/model.md sections 4.8 and 8.6); both find the triangles here.
 
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +14,6 @@ namespace hotpress::dem
   struct Adjacency
   {
     std::vector<std::uint32_t> start, neighbour, edge;
-    std::vector<std::uint32_t> fill; ///< (scratch of build)
 
     /// From the edges (i[e], j[e]) for which keep(e) holds, over n particles.
     template <class Keep>
@@ -80,6 +78,7 @@ namespace hotpress::dem
     }
 
   private:
+    std::vector<std::uint32_t> fill;       ///< (scratch of build)
     std::vector<std::uint32_t> mark, slot; ///< (scratch of each_triangle)
   };
 
